@@ -1,0 +1,25 @@
+add_library(cvtmesh_engine
+  src/parallel.cpp
+  src/convex_cell.cpp
+  src/cubature.cpp
+  src/box_tree.cpp
+  src/domain.cpp
+  src/domain_io.cpp
+  src/builtin_domains.cpp
+  src/tetgen_adapter.cpp
+  src/field.cpp
+  src/delaunay.cpp
+  src/rvd.cpp
+  src/energy.cpp
+  src/evaluation.cpp
+  src/sampling.cpp
+  src/descent.cpp
+  src/solver.cpp)
+target_include_directories(cvtmesh_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
+# CGAL only where the Delaunay triangulation is built.
+set_source_files_properties(src/delaunay.cpp PROPERTIES COMPILE_DEFINITIONS "CGAL_DISABLE_ROUNDING_MATH_CHECK")
+target_link_libraries(cvtmesh_engine PRIVATE CGAL::CGAL)
+# TetGen (AGPL-3) only behind the adapter.
+set_source_files_properties(src/tetgen_adapter.cpp PROPERTIES COMPILE_DEFINITIONS TETLIBRARY)
+target_link_libraries(cvtmesh_engine PRIVATE ${TETGEN_LIBRARY})

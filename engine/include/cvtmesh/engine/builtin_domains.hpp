@@ -1,0 +1,16 @@
+// The built-in volumes of interest of the paper's test cases.
+#pragma once
+#include "cvtmesh/engine/domain.hpp"
+
+namespace cvtmesh {
+
+/// The box [lo, hi], tetrahedralised by TetGen (about `tets` quality tetrahedra).
+Domain make_box(const Box& box, int tets = 3000);
+/// Torus around the z axis, major radius R, minor radius r (TetGen).
+Domain make_torus(double R, double r, int tets = 4000);
+/// Test 2: the unit sphere drilled along z by a cylinder of radius `hole` (TetGen).
+Domain make_sphere_hole(double hole = 0.3);
+/// Test 5: [0,1]^3 split into n^3 hexahedra, each split into 6 tetrahedra (Kuhn).
+Domain make_cube_grid(int n = 20);
+
+}  // namespace cvtmesh

@@ -1,0 +1,35 @@
+// One descent stage at a fixed p: preconditioned L-BFGS (or steepest descent)
+// with the block-diagonal inverse of eq. (6) as initial inverse Hessian,
+// refreshed whenever the Delaunay topology changes, and a strong Wolfe line
+// search (Nocedal & Wright, Algorithms 3.5 and 3.6).
+// Written here rather than taken from LBFGSpp because LBFGSpp's initial
+// Hessian is a scalar; eq. (6) needs a 3x3 block per seed.
+#pragma once
+#include <chrono>
+#include <functional>
+#include <vector>
+
+#include "cvtmesh/engine/energy.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/solver.hpp"
+
+namespace cvtmesh {
+
+struct StageResult {
+  Termination status = Termination::Converged;
+  int iterations = 0;
+  int evaluations = 0;
+};
+
+/// Minimises energy over seeds (updated in place). step_tolerance is absolute.
+StageResult descend(std::vector<Vec3>& seeds, const Region& region, const LpEnergy& energy,
+                    const SolverOptions& options, double step_tolerance,
+                    const std::function<void(const IterationRecord&)>& record);
+
+/// Lloyd iterations on the density (p = 2, M = sqrt(rho) I): seeds move to
+/// their cells' centroids of mass.
+StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& field,
+                  const SolverOptions& options, double step_tolerance,
+                  const std::function<void(const IterationRecord&)>& record);
+
+}  // namespace cvtmesh

@@ -1,0 +1,19 @@
+// Readers of tetrahedral meshes: TetGen .node/.ele and Medit .mesh.
+// Each rejects a malformed file with InputError "file:line: expected ...".
+#pragma once
+#include <string>
+
+#include "cvtmesh/engine/domain.hpp"
+
+namespace cvtmesh {
+
+/// Reads `base.node` and `base.ele` (either path may be given).
+Domain read_tetgen(const std::string& path);
+/// Reads a Medit .mesh file (Vertices and Tetrahedra sections; refs become regions).
+Domain read_medit(const std::string& path);
+
+/// A built-in spec (box, box:x0,y0,z0,x1,y1,z1, torus, torus:R,r, sphere-hole, cube20)
+/// or a file path (.node, .ele, .mesh).
+Domain load_domain(const std::string& spec);
+
+}  // namespace cvtmesh

@@ -1,0 +1,25 @@
+// One evaluation of f_CVT over a restricted diagram: every cell computed and
+// integrated independently in parallel, results summed in seed order (so the
+// value is the same for any thread count).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "cvtmesh/engine/energy.hpp"
+#include "cvtmesh/engine/region.hpp"
+
+namespace cvtmesh {
+
+struct Evaluation {
+  double energy = 0;
+  std::vector<Vec3> gradient;      ///< N, dE/dx_i
+  std::vector<CellIntegrals> cell; ///< N
+  std::uint64_t topology = 0;      ///< hash of the Delaunay adjacency
+  double delaunay_seconds = 0;
+  double cells_seconds = 0;        ///< clipping and integration
+};
+
+/// seeds: N points. Evaluates the energy, gradient and per-cell integrals.
+Evaluation evaluate(const Region& region, const LpEnergy& energy, const std::vector<Vec3>& seeds);
+
+}  // namespace cvtmesh

@@ -1,0 +1,28 @@
+// The one gateway to the tasking library: every parallel loop of cvtmesh goes
+// through these helpers, so TBB appears nowhere else.
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+namespace cvtmesh {
+
+/// Runs body(i) for i in [0, n), possibly concurrently. Bodies must write only
+/// into per-index slots so that results do not depend on scheduling.
+void parallel_for(std::size_t n, const std::function<void(std::size_t)>& body,
+                  std::size_t grain = 16);
+
+/// Limits the worker threads for its lifetime (0 = all cores).
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads);
+  ~ThreadLimit();
+  ThreadLimit(const ThreadLimit&) = delete;
+  ThreadLimit& operator=(const ThreadLimit&) = delete;
+  static int active();  ///< the thread count in force
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cvtmesh

@@ -1,0 +1,43 @@
+// The restricted Voronoi diagram: each seed's cell intersected with a Region,
+// computed cell by cell (each an independent job) as convex pieces.
+//
+// - Box region, or convex VOI: the region polytope cut by the seed's bisectors
+//   (one piece).
+// - General VOI: the Voronoi cell is computed in an enlarged bounding box; if
+//   no boundary triangle touches it, it lies wholly inside (one piece) or
+//   outside (no piece); otherwise its pieces are the VOI tetrahedra it meets,
+//   each cut by its bisectors (faces on inner tetrahedron faces join pieces of
+//   the same cell).
+#pragma once
+#include <vector>
+
+#include "cvtmesh/engine/convex_cell.hpp"
+#include "cvtmesh/engine/delaunay.hpp"
+#include "cvtmesh/engine/region.hpp"
+
+namespace cvtmesh {
+
+class RestrictedDiagram {
+ public:
+  /// seeds: N points (kept by reference: they must outlive the diagram).
+  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds);
+
+  const Neighbours& neighbours() const { return neighbours_; }
+  const Region& region() const { return region_; }
+  int size() const { return static_cast<int>(seeds_.size()); }
+
+  /// The pieces of seed i's restricted cell; empty where the cell vanished.
+  /// Thread-safe: cells are independent.
+  void cell(int i, std::vector<ConvexCell>& pieces) const;
+
+ private:
+  ConvexCell voronoi_cell(int i, const ConvexCell& start) const;
+  bool touches_boundary(const ConvexCell& cell) const;
+
+  Region region_;
+  const std::vector<Vec3>& seeds_;
+  Neighbours neighbours_;
+  ConvexCell start_;  // the polytope every cell is cut from
+};
+
+}  // namespace cvtmesh

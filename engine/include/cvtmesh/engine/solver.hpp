@@ -1,0 +1,57 @@
+// The exact method's solver (IV-C): Lloyd iterations on the density, then a
+// preconditioned quasi-Newton descent (L-BFGS, or steepest descent) with
+// strong Wolfe steps, p raised progressively from 2 to the target (IV-C2).
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cvtmesh/engine/field.hpp"
+#include "cvtmesh/engine/region.hpp"
+
+namespace cvtmesh {
+
+enum class Descent { LBFGS, Steepest };
+enum class Termination { Converged, MaxIterations, LineSearchFailed };
+const char* to_string(Termination t);
+
+/// One accepted iteration.
+struct IterationRecord {
+  std::string stage;  ///< "lloyd" or "descent"
+  int p = 2;
+  int iteration = 0;  ///< within the stage
+  double seconds = 0; ///< since the solve started
+  double energy = 0;  ///< at the configuration reached (f_dens for Lloyd)
+  double grad_norm = 0;
+  double displacement = 0;  ///< max_i |x_i^new - x_i^old|
+};
+
+struct SolverOptions {
+  int p = 2;                 ///< target power, even >= 2
+  int lloyd_iterations = 20; ///< 0 skips Lloyd
+  int max_iterations = 100;  ///< per descent stage
+  /// Stop a stage when the largest seed displacement of a step falls below
+  /// tolerance * (volume / N)^(1/3).
+  double tolerance = 1e-3;
+  Descent descent = Descent::LBFGS;
+  int memory = 7;             ///< L-BFGS pairs
+  bool progressive = true;    ///< p = 2, 4, ..., target; else the target only
+  int cubature_margin = 1;
+  std::function<void(const IterationRecord&)> on_iteration;  ///< progress callback
+  /// Throws std::invalid_argument naming the first invalid option.
+  void validate() const;
+};
+
+struct SolveResult {
+  std::vector<Vec3> seeds;
+  std::vector<IterationRecord> history;
+  int iterations = 0;   ///< accepted iterations, all stages
+  int evaluations = 0;  ///< energy+gradient evaluations, all stages
+  Termination status = Termination::Converged;  ///< of the last stage
+};
+
+/// seeds: initial N points. Runs Lloyd then the progressive descent.
+SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field& field,
+                     const SolverOptions& options);
+
+}  // namespace cvtmesh

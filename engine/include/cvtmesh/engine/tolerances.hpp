@@ -1,0 +1,25 @@
+// Every tolerance of cvtmesh, each relative to a length scale it names.
+#pragma once
+
+namespace cvtmesh::tol {
+
+/// A vertex within this fraction of the domain diagonal from a cutting plane
+/// counts as lying on it: clipping keeps it and creates no sliver vertex.
+constexpr double clip_rel = 1e-12;
+
+/// Boundary triangles closer than this fraction of the domain diagonal to a
+/// Voronoi cell are treated as touching it (the cell is clipped by the VOI).
+constexpr double touch_rel = 1e-10;
+
+/// Two boundary planes whose unit normals and offsets agree to this relative
+/// precision are one plane of a convex VOI.
+constexpr double coplanar_rel = 1e-9;
+
+/// A tetrahedron whose volume is below this fraction of diagonal^3 is degenerate.
+constexpr double degenerate_tet_rel = 1e-14;
+
+/// Diagonal blocks of the preconditioner below this fraction of their trace
+/// are regularised before inversion.
+constexpr double hessian_floor_rel = 1e-10;
+
+}  // namespace cvtmesh::tol

@@ -1,0 +1,190 @@
+#include "cvtmesh/engine/convex_cell.hpp"
+
+#include <algorithm>
+
+#include "cvtmesh/engine/tolerances.hpp"
+
+namespace cvtmesh {
+
+ConvexCell ConvexCell::box(const Box& b, std::int64_t first_wall) {
+  ConvexCell c;
+  for (int k = 0; k < 8; ++k)
+    c.vertex_.emplace_back(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(),
+                           k & 4 ? b.hi.z() : b.lo.z());
+  // Loops counter-clockwise seen from outside.
+  const int loops[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (int f = 0; f < 6; ++f) {
+    c.begin_.push_back(static_cast<int>(c.loop_.size()));
+    c.loop_.insert(c.loop_.end(), loops[f], loops[f] + 4);
+    const int axis = f / 2;
+    const bool upper = f % 2;
+    Vec3 n = Vec3::Zero();
+    n[axis] = upper ? 1.0 : -1.0;
+    c.face_plane_.push_back(Plane{n, upper ? b.hi[axis] : -b.lo[axis]});
+    c.face_tag_.push_back(PlaneTag::wall(first_wall + f));
+  }
+  c.begin_.push_back(static_cast<int>(c.loop_.size()));
+  return c;
+}
+
+ConvexCell ConvexCell::tetrahedron(const std::array<Vec3, 4>& v,
+                                   const std::array<PlaneTag, 4>& face_tag) {
+  ConvexCell c;
+  c.vertex_.assign(v.begin(), v.end());
+  // For a positive tet (v0,v1,v2,v3), these loops are counter-clockwise from outside.
+  const int loops[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  for (int f = 0; f < 4; ++f) {
+    c.begin_.push_back(static_cast<int>(c.loop_.size()));
+    c.loop_.insert(c.loop_.end(), loops[f], loops[f] + 3);
+    const Vec3& a = v[loops[f][0]];
+    const Vec3 n = (v[loops[f][1]] - a).cross(v[loops[f][2]] - a);
+    c.face_plane_.push_back(Plane{n, n.dot(a)});
+    c.face_tag_.push_back(face_tag[f]);
+  }
+  c.begin_.push_back(static_cast<int>(c.loop_.size()));
+  return c;
+}
+
+// Sutherland-Hodgman on every face; the new face closes the hole this leaves.
+// Vertices within a rounding tolerance of the plane are "on" it: kept as they
+// are, never duplicated by a crossing, so a cut through vertices or edges adds
+// no zero-length edge. The hole's rim is the set of output edges lying in the
+// plane whose reverse no output face uses; the new face walks them reversed.
+ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
+  const int nv = vertex_count();
+  thread_local std::vector<double> dist;
+  thread_local std::vector<int> side;  // -1 in, 0 on, +1 out
+  thread_local std::vector<int> new_index;
+  dist.resize(nv);
+  side.resize(nv);
+  new_index.resize(nv);
+  double reach = 0;
+  for (const Vec3& v : vertex_) reach = std::max(reach, v.cwiseAbs().maxCoeff());
+  const double eps = tol::clip_rel * (plane.n.norm() * reach + std::abs(plane.d));
+  int outside = 0, inside = 0;
+  for (int v = 0; v < nv; ++v) {
+    dist[v] = plane.eval(vertex_[v]);
+    side[v] = dist[v] > eps ? 1 : dist[v] < -eps ? -1 : 0;
+    outside += side[v] > 0;
+    inside += side[v] < 0;
+  }
+  if (outside == 0) return ClipResult::Unchanged;
+  if (inside == 0) {
+    *this = ConvexCell();
+    return ClipResult::Vanished;
+  }
+
+  ConvexCell out;
+  out.vertex_.reserve(nv + 8);
+  thread_local std::vector<char> on_plane;  // by new vertex id
+  on_plane.clear();
+  for (int v = 0; v < nv; ++v) {
+    new_index[v] = side[v] > 0 ? -1 : static_cast<int>(out.vertex_.size());
+    if (side[v] <= 0) {
+      out.vertex_.push_back(vertex_[v]);
+      on_plane.push_back(side[v] == 0);
+    }
+  }
+  struct Crossing {
+    int a, b, id;
+  };
+  thread_local std::vector<Crossing> crossing;
+  crossing.clear();
+  auto crossing_vertex = [&](int a, int b) {
+    const int lo = std::min(a, b), hi = std::max(a, b);
+    for (const Crossing& c : crossing)
+      if (c.a == lo && c.b == hi) return c.id;
+    const double t = dist[lo] / (dist[lo] - dist[hi]);
+    const int id = static_cast<int>(out.vertex_.size());
+    out.vertex_.push_back(vertex_[lo] + t * (vertex_[hi] - vertex_[lo]));
+    on_plane.push_back(1);
+    crossing.push_back({lo, hi, id});
+    return id;
+  };
+
+  thread_local std::vector<std::pair<int, int>> rim;  // output edges in the plane
+  rim.clear();
+  for (int f = 0; f < face_count(); ++f) {
+    const int* loop = face_begin(f);
+    const int n = face_size(f);
+    const int start = static_cast<int>(out.loop_.size());
+    for (int k = 0; k < n; ++k) {
+      const int a = loop[k], b = loop[(k + 1) % n];
+      if (side[a] <= 0) out.loop_.push_back(new_index[a]);
+      if (side[a] * side[b] < 0) out.loop_.push_back(crossing_vertex(a, b));
+    }
+    const int kept = static_cast<int>(out.loop_.size()) - start;
+    if (kept < 3) {
+      out.loop_.resize(start);
+      continue;
+    }
+    for (int k = 0; k < kept; ++k) {
+      const int u = out.loop_[start + k], w = out.loop_[start + (k + 1) % kept];
+      if (on_plane[u] && on_plane[w]) rim.emplace_back(u, w);
+    }
+    out.begin_.push_back(start);
+    out.face_plane_.push_back(face_plane_[f]);
+    out.face_tag_.push_back(face_tag_[f]);
+  }
+  // next[w] = u for each unpaired rim edge u->w: the new face walks w->u.
+  thread_local std::vector<int> next;
+  next.assign(out.vertex_.size(), -1);
+  int first = -1, edges = 0;
+  for (const auto& [u, w] : rim) {
+    bool paired = false;
+    for (const auto& [u2, w2] : rim) paired |= (u2 == w && w2 == u);
+    if (paired) continue;
+    next[w] = u;
+    first = w;
+    ++edges;
+  }
+  if (first >= 0) {
+    const int start = static_cast<int>(out.loop_.size());
+    int v = first;
+    for (int guard = 0; guard <= edges; ++guard) {
+      out.loop_.push_back(v);
+      v = next[v];
+      if (v < 0 || v == first) break;
+    }
+    if (v == first && static_cast<int>(out.loop_.size()) - start >= 3) {
+      out.begin_.push_back(start);
+      out.face_plane_.push_back(plane);
+      out.face_tag_.push_back(tag);
+    } else {
+      out.loop_.resize(start);
+    }
+  }
+  out.begin_.push_back(static_cast<int>(out.loop_.size()));
+  if (out.face_plane_.size() < 4) {
+    *this = ConvexCell();
+    return ClipResult::Vanished;
+  }
+  *this = std::move(out);
+  return ClipResult::Clipped;
+}
+
+Vec3 ConvexCell::vertex_mean() const {
+  Vec3 c = Vec3::Zero();
+  for (const Vec3& v : vertex_) c += v;
+  return vertex_.empty() ? c : Vec3(c / static_cast<double>(vertex_.size()));
+}
+
+double ConvexCell::volume() const {
+  const Vec3 c = vertex_mean();
+  double vol = 0;
+  for (int f = 0; f < face_count(); ++f) {
+    const int* loop = face_begin(f);
+    for (int k = 1; k + 1 < face_size(f); ++k)
+      vol += tet_volume(c, vertex_[loop[0]], vertex_[loop[k]], vertex_[loop[k + 1]]);
+  }
+  return vol;
+}
+
+Box ConvexCell::bounding_box() const {
+  Box b = Box::empty();
+  for (const Vec3& v : vertex_) b.extend(v);
+  return b;
+}
+
+}  // namespace cvtmesh

@@ -1,0 +1,57 @@
+#include "cvtmesh/engine/delaunay.hpp"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <algorithm>
+
+namespace cvtmesh {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
+using Cb = CGAL::Delaunay_triangulation_cell_base_3<K>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+}  // namespace
+
+std::uint64_t Neighbours::hash() const {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the CSR arrays
+  auto mix = [&](std::uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ull;
+  };
+  for (int v : offset) mix(static_cast<std::uint64_t>(v));
+  for (int v : index) mix(static_cast<std::uint64_t>(v));
+  return h;
+}
+
+Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds) {
+  const int n = static_cast<int>(seeds.size());
+  std::vector<std::pair<K::Point_3, int>> pts;
+  pts.reserve(n);
+  for (int i = 0; i < n; ++i) pts.emplace_back(K::Point_3(seeds[i].x(), seeds[i].y(), seeds[i].z()), i);
+  Delaunay dt(pts.begin(), pts.end());
+
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(2 * 8 * static_cast<std::size_t>(n));
+  if (dt.dimension() >= 1) {
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+      const int a = e->first->vertex(e->second)->info();
+      const int b = e->first->vertex(e->third)->info();
+      edges.emplace_back(a, b);
+      edges.emplace_back(b, a);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  Neighbours nb;
+  nb.offset.assign(n + 1, 0);
+  for (const auto& e : edges) ++nb.offset[e.first + 1];
+  for (int i = 0; i < n; ++i) nb.offset[i + 1] += nb.offset[i];
+  nb.index.reserve(edges.size());
+  for (const auto& e : edges) nb.index.push_back(e.second);
+  return nb;
+}
+
+}  // namespace cvtmesh

@@ -1,0 +1,251 @@
+#include "cvtmesh/engine/descent.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <deque>
+
+#include "cvtmesh/engine/tolerances.hpp"
+
+namespace cvtmesh {
+
+namespace {
+
+using Vector = Eigen::VectorXd;
+
+Vector flatten(const std::vector<Vec3>& v) {
+  Vector x(3 * v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) x.segment<3>(3 * i) = v[i];
+  return x;
+}
+
+std::vector<Vec3> unflatten(const Vector& x) {
+  std::vector<Vec3> v(x.size() / 3);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = x.segment<3>(3 * i);
+  return v;
+}
+
+double max_block_norm(const Vector& d) {
+  double m = 0;
+  for (Eigen::Index i = 0; i < d.size() / 3; ++i) m = std::max(m, d.segment<3>(3 * i).norm());
+  return m;
+}
+
+// Inverse of the eq. (6) blocks; vanished or near-singular cells borrow the
+// mean curvature so that every seed gets a sensible scale.
+std::vector<Mat3> inverse_blocks(const Evaluation& ev) {
+  const std::size_t n = ev.cell.size();
+  double mean_trace = 0;
+  int counted = 0;
+  for (const auto& c : ev.cell)
+    if (c.volume > 0) mean_trace += c.hessian.trace(), ++counted;
+  mean_trace = counted ? mean_trace / counted : 1.0;
+  if (!(mean_trace > 0)) mean_trace = 1.0;
+  std::vector<Mat3> inv(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Mat3 H = ev.cell[i].hessian;
+    const double tr = H.trace();
+    if (!(tr > tol::hessian_floor_rel * mean_trace)) H = Mat3::Identity() * (mean_trace / 3);
+    H += Mat3::Identity() * (tol::hessian_floor_rel * H.trace());
+    inv[i] = H.inverse();
+  }
+  return inv;
+}
+
+Vector apply_blocks(const std::vector<Mat3>& inv, const Vector& q) {
+  Vector r(q.size());
+  for (std::size_t i = 0; i < inv.size(); ++i) r.segment<3>(3 * i) = inv[i] * q.segment<3>(3 * i);
+  return r;
+}
+
+double gradient_norm(const Vector& g) { return g.norm(); }
+
+// Strong Wolfe line search. phi(alpha) evaluates at x + alpha d and returns the
+// evaluation; the accepted one is returned in `accepted`.
+struct LineSearch {
+  const Region& region;
+  const LpEnergy& energy;
+  const Vector& x;
+  const Vector& d;
+  double f0, df0;
+  int evaluations = 0;
+  static constexpr double c1 = 1e-4, c2 = 0.9, alpha_max = 16;
+
+  struct Point {
+    double alpha, f, df;
+    Evaluation ev;
+  };
+  Point eval(double alpha) {
+    ++evaluations;
+    Point pt;
+    pt.alpha = alpha;
+    pt.ev = evaluate(region, energy, unflatten(x + alpha * d));
+    pt.f = pt.ev.energy;
+    pt.df = flatten(pt.ev.gradient).dot(d);
+    return pt;
+  }
+  bool armijo(const Point& p) const { return p.f <= f0 + c1 * p.alpha * df0; }
+  bool curvature(const Point& p) const { return std::abs(p.df) <= -c2 * df0; }
+
+  // Returns false when no step decreased the energy.
+  bool run(Point& accepted) {
+    Point prev{0, f0, df0, {}};
+    double alpha = 1;
+    for (int i = 0; i < 20; ++i) {
+      Point cur = eval(alpha);
+      if (!armijo(cur) || (i > 0 && cur.f >= prev.f)) return zoom(std::move(prev), std::move(cur), accepted);
+      if (curvature(cur)) {
+        accepted = std::move(cur);
+        return true;
+      }
+      if (cur.df >= 0) return zoom(std::move(cur), std::move(prev), accepted);
+      if (alpha >= alpha_max) {
+        accepted = std::move(cur);
+        return true;
+      }
+      prev = std::move(cur);
+      alpha = std::min(2 * alpha, alpha_max);
+    }
+    accepted = std::move(prev);
+    return accepted.alpha > 0;
+  }
+
+  // Algorithm 3.6: lo satisfies Armijo with the lowest value so far.
+  bool zoom(Point lo, Point hi, Point& accepted) {
+    for (int j = 0; j < 20; ++j) {
+      // Cubic interpolation of (lo, hi), safeguarded into the middle 80%.
+      const double a = lo.alpha, b = hi.alpha;
+      const double d1 = lo.df + hi.df - 3 * (lo.f - hi.f) / (a - b);
+      const double disc = d1 * d1 - lo.df * hi.df;
+      double t = 0.5 * (a + b);
+      if (disc >= 0) {
+        const double d2 = std::copysign(std::sqrt(disc), b - a);
+        const double denom = hi.df - lo.df + 2 * d2;
+        if (denom != 0) t = b - (b - a) * (hi.df + d2 - d1) / denom;
+      }
+      const double lo_b = std::min(a, b) + 0.1 * std::abs(b - a), hi_b = std::max(a, b) - 0.1 * std::abs(b - a);
+      if (!(t >= lo_b && t <= hi_b)) t = 0.5 * (a + b);
+      Point cur = eval(t);
+      if (!armijo(cur) || cur.f >= lo.f) {
+        hi = std::move(cur);
+      } else {
+        if (curvature(cur)) {
+          accepted = std::move(cur);
+          return true;
+        }
+        if (cur.df * (hi.alpha - lo.alpha) >= 0) hi = std::move(lo);
+        lo = std::move(cur);
+      }
+      if (std::abs(hi.alpha - lo.alpha) < 1e-12) break;
+    }
+    if (lo.alpha > 0) {
+      accepted = std::move(lo);
+      return true;
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+StageResult descend(std::vector<Vec3>& seeds, const Region& region, const LpEnergy& energy,
+                    const SolverOptions& options, double step_tolerance,
+                    const std::function<void(const IterationRecord&)>& record) {
+  StageResult result;
+  Vector x = flatten(seeds);
+  Evaluation ev = evaluate(region, energy, seeds);
+  ++result.evaluations;
+  Vector g = flatten(ev.gradient);
+  std::vector<Mat3> h0 = inverse_blocks(ev);
+  std::uint64_t h0_topology = ev.topology;
+  std::deque<std::pair<Vector, Vector>> pairs;  // (s, y), newest last
+  result.status = Termination::MaxIterations;
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    if (g.squaredNorm() == 0) {
+      result.status = Termination::Converged;
+      break;
+    }
+    // Two-loop recursion with the block preconditioner as H0.
+    Vector q = g;
+    std::vector<double> alpha(pairs.size());
+    for (int k = static_cast<int>(pairs.size()) - 1; k >= 0; --k) {
+      alpha[k] = pairs[k].first.dot(q) / pairs[k].second.dot(pairs[k].first);
+      q -= alpha[k] * pairs[k].second;
+    }
+    Vector r = apply_blocks(h0, q);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const double beta = pairs[k].second.dot(r) / pairs[k].second.dot(pairs[k].first);
+      r += (alpha[k] - beta) * pairs[k].first;
+    }
+    Vector d = -r;
+    double df0 = g.dot(d);
+    if (!(df0 < 0)) {  // not a descent direction: fall back to the preconditioned gradient
+      pairs.clear();
+      d = -apply_blocks(h0, g);
+      df0 = g.dot(d);
+    }
+    LineSearch ls{region, energy, x, d, ev.energy, df0};
+    LineSearch::Point accepted;
+    const bool ok = ls.run(accepted);
+    result.evaluations += ls.evaluations;
+    if (!ok) {
+      result.status = Termination::LineSearchFailed;
+      break;
+    }
+    const Vector step = accepted.alpha * d;
+    Vector g_new = flatten(accepted.ev.gradient);
+    if (options.descent == Descent::LBFGS) {
+      const Vector y = g_new - g;
+      if (step.dot(y) > 1e-12 * step.norm() * y.norm()) {
+        pairs.emplace_back(step, y);
+        if (static_cast<int>(pairs.size()) > options.memory) pairs.pop_front();
+      }
+    }
+    x += step;
+    g = std::move(g_new);
+    ev = std::move(accepted.ev);
+    if (ev.topology != h0_topology) {  // refresh the preconditioner (eq. 6)
+      h0 = inverse_blocks(ev);
+      h0_topology = ev.topology;
+    }
+    ++result.iterations;
+    const double disp = max_block_norm(step);
+    record({"descent", energy.p(), it, 0, ev.energy, gradient_norm(g), disp});
+    if (disp < step_tolerance) {
+      result.status = Termination::Converged;
+      break;
+    }
+  }
+  seeds = unflatten(x);
+  return result;
+}
+
+StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& field,
+                  const SolverOptions& options, double step_tolerance,
+                  const std::function<void(const IterationRecord&)>& record) {
+  StageResult result;
+  result.status = Termination::MaxIterations;
+  const Field density("density", [&field](const Vec3& y) { return field.density(y); },
+                      [&field](const Vec3& y, int) -> Mat3 { return std::sqrt(field.density(y)) * Mat3::Identity(); });
+  const LpEnergy dens(density, 2, options.cubature_margin);
+  for (int it = 1; it <= options.lloyd_iterations; ++it) {
+    const Evaluation ev = evaluate(region, dens, seeds);
+    ++result.evaluations;
+    double disp = 0;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      const CellIntegrals& c = ev.cell[i];
+      if (!(c.mass > 0)) continue;
+      const Vec3 target = c.moment / c.mass;
+      disp = std::max(disp, (target - seeds[i]).norm());
+      seeds[i] = target;
+    }
+    ++result.iterations;
+    record({"lloyd", 2, it, 0, ev.energy, gradient_norm(flatten(ev.gradient)), disp});
+    if (disp < step_tolerance) {
+      result.status = Termination::Converged;
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace cvtmesh

@@ -1,0 +1,96 @@
+#include "cvtmesh/engine/energy.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace cvtmesh {
+
+namespace {
+
+double ipow(double x, int n) {
+  double r = 1;
+  for (; n > 0; --n) r *= x;
+  return r;
+}
+
+double lp_power(const Vec3& r, int p) {
+  return ipow(r.x(), p) + ipow(r.y(), p) + ipow(r.z(), p);
+}
+
+}  // namespace
+
+LpEnergy::LpEnergy(const Field& field, int p, int margin)
+    : field_(field), p_(p), volume_rule_(grundmann_moeller(3, p + margin)),
+      facet_rule_(grundmann_moeller(2, p + 1 + margin)) {
+  if (p < 2 || p % 2) throw std::invalid_argument("the power p must be even and >= 2");
+}
+
+CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds,
+                                  const std::vector<ConvexCell>& pieces) const {
+  CellIntegrals out;
+  const Vec3& xi = seeds[i];
+  const int p = p_;
+  Vec3 first_moment = Vec3::Zero();
+  Mat3 second_moment = Mat3::Zero();  // int (y - xi)(y - xi)^T
+  for (const ConvexCell& piece : pieces) {
+    const Vec3 c = piece.vertex_mean();
+    for (int f = 0; f < piece.face_count(); ++f) {
+      const int* loop = piece.face_begin(f);
+      const int n = piece.face_size(f);
+      const Vec3& a = piece.vertex(loop[0]);
+      // Volume terms: the piece fanned into tets (c, a, v_k, v_k+1).
+      for (int k = 1; k + 1 < n; ++k) {
+        const Vec3& b = piece.vertex(loop[k]);
+        const Vec3& d = piece.vertex(loop[k + 1]);
+        const double vol = tet_volume(c, a, b, d);
+        if (vol == 0) continue;
+        for (std::size_t q = 0; q < volume_rule_.weight.size(); ++q) {
+          const auto& l = volume_rule_.barycentric[q];
+          const Vec3 y = l[0] * c + l[1] * a + l[2] * b + l[3] * d;
+          const double w = vol * volume_rule_.weight[q];
+          const FieldSample s = field_.sample(y, p);
+          const Vec3 r = s.M * (y - xi);
+          Vec3 r1, r2;  // r^(p-1), r^(p-2) componentwise
+          for (int j = 0; j < 3; ++j) {
+            r2[j] = ipow(r[j], p - 2);
+            r1[j] = r2[j] * r[j];
+          }
+          out.energy += w * r1.dot(r);
+          out.gradient -= (w * p) * (s.M.transpose() * r1);  // (*) of Prop. 1
+          out.hessian += (w * p * (p - 1)) * (s.M.transpose() * r2.asDiagonal() * s.M);  // eq. (6)
+          out.volume += w;
+          out.mass += w * s.rho;
+          out.moment += (w * s.rho) * y;
+          first_moment += w * (y - xi);
+          second_moment += w * (y - xi) * (y - xi).transpose();
+        }
+      }
+      // Facet terms of Proposition 1, on bisector faces only.
+      const PlaneTag tag = piece.face_tag(f);
+      if (tag.kind() != PlaneKind::Bisector) continue;
+      const Vec3& xk = seeds[tag.id()];
+      const double inv_dist = 1.0 / (xk - xi).norm();
+      for (int k = 1; k + 1 < n; ++k) {
+        const Vec3& b = piece.vertex(loop[k]);
+        const Vec3& d = piece.vertex(loop[k + 1]);
+        const double area = 0.5 * (b - a).cross(d - a).norm();
+        if (area == 0) continue;
+        for (std::size_t q = 0; q < facet_rule_.weight.size(); ++q) {
+          const auto& l = facet_rule_.barycentric[q];
+          const Vec3 z = l[0] * a + l[1] * b + l[2] * d;
+          const Mat3 M = field_.sample(z, p).M;
+          const double jump = lp_power(M * (z - xi), p) - lp_power(M * (z - xk), p);
+          out.gradient += (area * facet_rule_.weight[q] * jump * inv_dist) * (z - xi);
+        }
+      }
+    }
+  }
+  if (out.volume > 0) {
+    const Vec3 m = first_moment / out.volume;
+    out.centroid = xi + m;
+    out.covariance = second_moment / out.volume - m * m.transpose();
+  }
+  return out;
+}
+
+}  // namespace cvtmesh

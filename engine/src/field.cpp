@@ -1,0 +1,163 @@
+#include "cvtmesh/engine/field.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+
+#include "cvtmesh/engine/error.hpp"
+
+namespace cvtmesh {
+
+Field::Field(std::string name, Scalar rho, Frame frame, Magnitudes mu)
+    : name_(std::move(name)), rho_(std::move(rho)), frame_(std::move(frame)), mu_(std::move(mu)) {}
+
+Field::Field(std::string name, Scalar rho, Matrix M)
+    : name_(std::move(name)), rho_(std::move(rho)), matrix_(std::move(M)) {}
+
+FieldSample Field::sample(const Vec3& y, int p) const {
+  FieldSample s;
+  s.rho = rho_(y);
+  if (matrix_) {
+    s.M = matrix_(y, p);
+    return s;
+  }
+  const Vec3 mu = mu_(y);
+  const double scale = std::pow(s.rho, 1.0 / p) / mu.maxCoeff();  // eq. (10)
+  s.M = (scale * mu).asDiagonal() * frame_(y);
+  return s;
+}
+
+namespace {
+
+Vec3 parse_point(const std::string& spec, const Vec3& fallback) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos) return fallback;
+  Vec3 c;
+  std::stringstream ss(spec.substr(colon + 1));
+  std::string item;
+  for (int k = 0; k < 3; ++k) {
+    if (!std::getline(ss, item, ',')) throw InputError("field '" + spec + "': expected three numbers after ':'");
+    char* end = nullptr;
+    c[k] = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(c[k]))
+      throw InputError("field '" + spec + "': '" + item + "' is not a number");
+  }
+  if (std::getline(ss, item, ',')) throw InputError("field '" + spec + "': expected three numbers after ':'");
+  return c;
+}
+
+// A frame whose first row is the unit vector u; the second is horizontal
+// (orthogonal to z), singular only where u is parallel to z.
+Mat3 frame_from(const Vec3& u) {
+  Vec3 e1 = u;
+  Vec3 e2 = Vec3::UnitZ().cross(e1);
+  if (e2.norm() < 1e-12) e2 = Vec3::UnitX().cross(e1);
+  e2.normalize();
+  const Vec3 e3 = e1.cross(e2);
+  Mat3 P;
+  P.row(0) = e1;
+  P.row(1) = e2;
+  P.row(2) = e3;
+  return P;
+}
+
+Mat3 radial_frame(const Vec3& y, const Vec3& centre) {
+  const Vec3 d = y - centre;
+  if (d.norm() < 1e-12) return Mat3::Identity();
+  return frame_from(d.normalized());
+}
+
+// Liu et al. 2009, example 4, extended to 3D (Test 1).
+double levy_density(const Vec3& y) {
+  const double s = std::sin(M_PI * y.x()) * std::sin(M_PI * y.y()) * std::sin(M_PI * y.z());
+  return std::exp(-20.0 * y.squaredNorm()) + 0.05 * s * s;
+}
+
+// The fixed rotation of BD: 30 degrees about (1, 2, 3)/|.|, chosen to break
+// the alignment of the density's symmetries with the kd-tree cuts.
+Mat3 bd_rotation() {
+  return Eigen::AngleAxisd(M_PI / 6, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+}
+
+}  // namespace
+
+Field make_field(const std::string& spec, const Domain& domain) {
+  const std::string name = spec.substr(0, spec.find(':'));
+  const Vec3 centre = domain.bounding_box().center();
+  auto one = [](const Vec3&) { return 1.0; };
+  auto identity = [](const Vec3&) -> Mat3 { return Mat3::Identity(); };
+  auto ones = [](const Vec3&) -> Vec3 { return Vec3::Ones(); };
+  if (spec == "iso") return Field("iso", one, identity, ones);
+  if (spec == "constant")
+    // Cells twice as long along x as along y and z: shape ratio 2.
+    return Field("constant", one, identity, [](const Vec3&) -> Vec3 { return Vec3(1, 2, 2); });
+  if (name == "radial") {
+    const Vec3 c = parse_point(spec, centre);
+    return Field("radial", one, [c](const Vec3& y) { return radial_frame(y, c); }, ones);
+  }
+  if (spec == "levy")
+    // Test 1: density on [-1,1]^3 with facets oriented towards the origin.
+    return Field("levy", levy_density, [](const Vec3& y) { return radial_frame(y, Vec3::Zero()); }, ones);
+  if (spec == "periodic") {
+    // BD / Test 5: the Test 1 density, rescaled from the domain's box onto
+    // [-1,1]^3 and rotated; isotropic.
+    const Box b = domain.bounding_box();
+    const Mat3 R = bd_rotation();
+    const Vec3 lo = b.lo, ext = b.hi - b.lo;
+    return Field("periodic",
+                 [=](const Vec3& y) {
+                   const Vec3 u = (2 * (y - lo).cwiseQuotient(ext)).array() - 1.0;
+                   return levy_density(R * u);
+                 },
+                 identity, ones);
+  }
+  if (spec == "cylinder") {
+    // Test 2: axis z; d = distance to it. mu_1 = 1 along the axis,
+    // mu_2 = mu_3 = 1 - d/2 in [1/2, 1] (radial and tangential), rho = 1/(0.05 + d^2).
+    auto dist = [](const Vec3& y) { return std::hypot(y.x(), y.y()); };
+    return Field("cylinder",
+                 [=](const Vec3& y) {
+                   const double d = dist(y);
+                   return 1.0 / (0.05 + d * d);
+                 },
+                 [=](const Vec3& y) {
+                   const double d = dist(y);
+                   Mat3 P = Mat3::Identity();
+                   if (d > 1e-12) {
+                     const Vec3 er(y.x() / d, y.y() / d, 0);
+                     P.row(0) = Vec3::UnitZ();
+                     P.row(1) = er;
+                     P.row(2) = Vec3::UnitZ().cross(er);
+                   }
+                   return P;
+                 },
+                 [=](const Vec3& y) -> Vec3 {
+                   const double m = 1.0 - 0.5 * std::min(dist(y), 1.0);
+                   return Vec3(1, m, m);
+                 });
+  }
+  throw InputError("unknown field '" + spec +
+                   "' (expected iso, constant, radial[:cx,cy,cz], levy, cylinder, periodic)");
+}
+
+void validate_field(const Field& field, const Domain& domain, int p) {
+  auto check = [&](const Vec3& y) {
+    const FieldSample s = field.sample(y, p);
+    std::ostringstream at;
+    at << "(" << y.x() << ", " << y.y() << ", " << y.z() << ")";
+    if (!(s.rho > 0) || !std::isfinite(s.rho))
+      throw InputError("field '" + field.name() + "': density " + std::to_string(s.rho) +
+                       " is not positive at " + at.str());
+    if (!s.M.allFinite()) throw InputError("field '" + field.name() + "': M is not finite at " + at.str());
+    const double det = s.M.determinant();
+    if (!(std::abs(det) > 1e-300) || !std::isfinite(det))
+      throw InputError("field '" + field.name() + "': M is singular at " + at.str());
+  };
+  for (const Vec3& y : domain.points()) check(y);
+  for (std::size_t t = 0; t < domain.tets().size(); ++t) {
+    const auto c = domain.tet_corners(static_cast<int>(t));
+    check(0.25 * (c[0] + c[1] + c[2] + c[3]));
+  }
+}
+
+}  // namespace cvtmesh

@@ -1,0 +1,109 @@
+#include "cvtmesh/engine/rvd.hpp"
+
+#include <algorithm>
+
+#include "cvtmesh/engine/tolerances.hpp"
+
+namespace cvtmesh {
+
+RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds)
+    : region_(region), seeds_(seeds), neighbours_(delaunay_neighbours(seeds)) {
+  if (region_.is_box()) {
+    start_ = ConvexCell::box(region_.box);
+  } else if (region_.domain->is_convex()) {
+    start_ = region_.domain->hull();
+  } else {
+    Box big = region_.domain->bounding_box();
+    const double margin = 0.05 * big.diagonal();
+    big.lo -= Vec3::Constant(margin);
+    big.hi += Vec3::Constant(margin);
+    start_ = ConvexCell::box(big);
+  }
+}
+
+// Cuts `start` by the bisectors of seed i's Delaunay neighbours, nearest
+// first; a neighbour farther than twice the cell's radius cannot cut it
+// (the security radius of Levy and Bonneel), so the loop stops there.
+ConvexCell RestrictedDiagram::voronoi_cell(int i, const ConvexCell& start) const {
+  const Vec3& xi = seeds_[i];
+  thread_local std::vector<std::pair<double, int>> order;
+  order.clear();
+  for (const int* k = neighbours_.begin(i); k != neighbours_.end(i); ++k)
+    order.emplace_back((seeds_[*k] - xi).squaredNorm(), *k);
+  std::sort(order.begin(), order.end());
+  ConvexCell cell = start;
+  if (neighbours_.count(i) == 0 && seeds_.size() > 1) {
+    // A duplicate seed: its twin owns the cell.
+    for (std::size_t j = 0; j < seeds_.size(); ++j)
+      if (static_cast<int>(j) != i && seeds_[j] == xi) return ConvexCell();
+  }
+  for (const auto& [d2, k] : order) {
+    double r2 = 0;
+    for (int v = 0; v < cell.vertex_count(); ++v) r2 = std::max(r2, (cell.vertex(v) - xi).squaredNorm());
+    if (d2 > 4 * r2) break;
+    if (cell.clip(bisector(xi, seeds_[k]), PlaneTag::bisector(k)) == ClipResult::Vanished) break;
+  }
+  return cell;
+}
+
+// Does any boundary triangle meet (or touch) the cell? Each candidate
+// triangle is clipped by the cell's bisector planes, with a touching tolerance.
+bool RestrictedDiagram::touches_boundary(const ConvexCell& cell) const {
+  const Domain& d = *region_.domain;
+  const double eps = tol::touch_rel * d.diagonal();
+  Box q = cell.bounding_box();
+  q.lo -= Vec3::Constant(eps);
+  q.hi += Vec3::Constant(eps);
+  bool touches = false;
+  thread_local std::vector<Vec3> poly, next;
+  d.boundary_tree().query(q, [&](int tri) {
+    if (touches) return;
+    const auto& t = d.boundary_triangles()[tri];
+    poly = {d.points()[t[0]], d.points()[t[1]], d.points()[t[2]]};
+    for (int f = 0; f < cell.face_count() && !poly.empty(); ++f) {
+      if (cell.face_tag(f).kind() != PlaneKind::Bisector) continue;
+      const Plane& pl = cell.face_plane(f);
+      const double slack = eps * pl.n.norm();
+      next.clear();
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const Vec3 &a = poly[k], &b = poly[(k + 1) % poly.size()];
+        const double da = pl.eval(a) - slack, db = pl.eval(b) - slack;
+        if (da <= 0) next.push_back(a);
+        if ((da <= 0) != (db <= 0)) next.push_back(a + da / (da - db) * (b - a));
+      }
+      poly.swap(next);
+    }
+    touches = !poly.empty();
+  });
+  return touches;
+}
+
+void RestrictedDiagram::cell(int i, std::vector<ConvexCell>& pieces) const {
+  pieces.clear();
+  ConvexCell c = voronoi_cell(i, start_);
+  if (c.empty()) return;
+  if (region_.is_box() || region_.domain->is_convex()) {
+    pieces.push_back(std::move(c));
+    return;
+  }
+  const Domain& d = *region_.domain;
+  if (!touches_boundary(c)) {
+    const Vec3& xi = seeds_[i];
+    const Vec3 probe = start_.bounding_box().contains(xi) ? xi : c.vertex_mean();
+    if (d.locate(probe) >= 0) pieces.push_back(std::move(c));
+    return;
+  }
+  d.tet_tree().query(c.bounding_box(), [&](int t) {
+    const auto& f = d.tet_faces(t);
+    ConvexCell piece = ConvexCell::tetrahedron(
+        d.tet_corners(t), {PlaneTag::tet_face(f[0]), PlaneTag::tet_face(f[1]),
+                           PlaneTag::tet_face(f[2]), PlaneTag::tet_face(f[3])});
+    for (int k = 0; k < c.face_count(); ++k) {
+      if (c.face_tag(k).kind() != PlaneKind::Bisector) continue;
+      if (piece.clip(c.face_plane(k), c.face_tag(k)) == ClipResult::Vanished) return;
+    }
+    pieces.push_back(std::move(piece));
+  });
+}
+
+}  // namespace cvtmesh

@@ -1,0 +1,57 @@
+#include "cvtmesh/engine/solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "cvtmesh/engine/descent.hpp"
+
+namespace cvtmesh {
+
+const char* to_string(Termination t) {
+  switch (t) {
+    case Termination::Converged: return "converged";
+    case Termination::MaxIterations: return "max_iterations";
+    case Termination::LineSearchFailed: return "line_search_failed";
+  }
+  return "unknown";
+}
+
+void SolverOptions::validate() const {
+  if (p < 2 || p % 2) throw std::invalid_argument("p must be an even integer >= 2 (got " + std::to_string(p) + ")");
+  if (p > 32) throw std::invalid_argument("p must be at most 32 (got " + std::to_string(p) + ")");
+  if (lloyd_iterations < 0) throw std::invalid_argument("lloyd iterations must be >= 0");
+  if (max_iterations < 0) throw std::invalid_argument("max iterations must be >= 0");
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) throw std::invalid_argument("tolerance must be positive");
+  if (memory < 1) throw std::invalid_argument("L-BFGS memory must be >= 1");
+  if (cubature_margin < 0 || cubature_margin > 8) throw std::invalid_argument("cubature margin must be in 0..8");
+}
+
+SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field& field,
+                     const SolverOptions& options) {
+  options.validate();
+  SolveResult result;
+  const auto start = std::chrono::steady_clock::now();
+  auto record = [&](IterationRecord r) {
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.history.push_back(r);
+    if (options.on_iteration) options.on_iteration(r);
+  };
+  const double h = std::cbrt(region.volume() / std::max<std::size_t>(seeds.size(), 1));
+  const double step_tol = options.tolerance * h;
+
+  auto add = [&](const StageResult& s) {
+    result.iterations += s.iterations;
+    result.evaluations += s.evaluations;
+    result.status = s.status;
+  };
+  if (options.lloyd_iterations > 0) add(lloyd(seeds, region, field, options, step_tol, record));
+  for (int p = options.progressive ? 2 : options.p; p <= options.p; p += 2) {
+    const LpEnergy energy(field, p, options.cubature_margin);
+    add(descend(seeds, region, energy, options, step_tol, record));
+  }
+  result.seeds = std::move(seeds);
+  return result;
+}
+
+}  // namespace cvtmesh

@@ -1,0 +1,20 @@
+include(Catch)
+add_library(cvtmesh_test_main OBJECT main.cpp)
+target_link_libraries(cvtmesh_test_main PUBLIC Catch2::Catch2)
+
+function(cvtmesh_test name)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:cvtmesh_test_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${CVTMESH_TEST_LIBS})
+  target_compile_definitions(${name} PRIVATE CVTMESH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                             CVTMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
+endfunction()
+
+set(CVTMESH_TEST_LIBS cvtmesh_engine)
+cvtmesh_test(test_engine
+  engine/test_convex_cell.cpp
+  engine/test_cubature.cpp
+  engine/test_domain.cpp
+  engine/test_rvd.cpp
+  engine/test_energy.cpp
+  engine/test_solver.cpp)

@@ -1,0 +1,105 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/domain_io.hpp"
+#include "cvtmesh/engine/error.hpp"
+
+using namespace cvtmesh;
+using Catch::Matchers::Contains;
+
+namespace {
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/cvtmesh_test_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+const std::vector<Vec3> kUnitTet = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+}  // namespace
+
+TEST_CASE("cube20 is the unit cube split into 48000 tetrahedra, convex") {
+  const Domain d = make_cube_grid(20);
+  CHECK(d.tets().size() == 48000);
+  CHECK(d.volume() == Approx(1.0).epsilon(1e-12));
+  CHECK(d.boundary_triangles().size() == 6 * 20 * 20 * 2);
+  REQUIRE(d.is_convex());
+  CHECK(d.walls().size() == 6);
+  CHECK(d.hull().volume() == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("built-in TetGen domains have the expected volumes") {
+  const Domain box = load_domain("box:0,0,0,2,1,1");
+  CHECK(box.volume() == Approx(2.0).epsilon(1e-12));
+  CHECK(box.is_convex());
+  const Domain torus = load_domain("torus");
+  // A polygonal torus (48 x 16) is a little smaller than 2 pi^2 R r^2.
+  CHECK(torus.volume() == Approx(2 * M_PI * M_PI * 0.16).epsilon(0.03));
+  CHECK_FALSE(torus.is_convex());
+  const Domain hole = load_domain("sphere-hole");
+  CHECK_FALSE(hole.is_convex());
+  CHECK(hole.volume() > 3.0);
+  CHECK(hole.volume() < 4.0 / 3.0 * M_PI);
+}
+
+TEST_CASE("inverted and degenerate tetrahedra are rejected, naming the element") {
+  std::vector<Vec3> p = kUnitTet;
+  CHECK_THROWS_WITH(Domain("t", p, {{0, 2, 1, 3}}), Contains("tetrahedron 1 is inverted"));
+  p[3] = Vec3(1, 1, 0);
+  CHECK_THROWS_WITH(Domain("t", p, {{0, 1, 2, 3}}), Contains("degenerate"));
+  CHECK_THROWS_WITH(Domain("t", kUnitTet, {{0, 1, 2, 9}}), Contains("out of range"));
+}
+
+TEST_CASE("a non-manifold boundary is rejected") {
+  // Two tetrahedra touching along one edge only.
+  std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1),
+                         Vec3(0, -1, 0), Vec3(0, 0, -1)};
+  CHECK_THROWS_WITH(Domain("t", p, {{0, 1, 2, 3}, {0, 1, 4, 5}}), Contains("closed manifold"));
+}
+
+TEST_CASE("TetGen .node/.ele files are read; malformed ones name the line") {
+  write_file("a.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n");
+  write_file("a.ele", "1 4 1\n0 0 1 2 3 7\n");
+  const Domain d = read_tetgen("/tmp/cvtmesh_test_a.node");
+  CHECK(d.volume() == Approx(1.0 / 6));
+  CHECK(d.tet_region()[0] == 7);
+  write_file("b.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 x 0\n3 0 0 1\n");
+  write_file("b.ele", "1 4 0\n0 0 1 2 3\n");
+  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_test_b.node"), Contains("b.node:4: expected a coordinate"));
+  write_file("c.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n");
+  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_test_c.node"), Contains("the file ended"));
+  write_file("d.node", "");
+  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_test_d.node"), Contains("empty"));
+  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_no_such.node"), Contains("cannot open"));
+  write_file("e.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n");
+  write_file("e.ele", "1 4 0\n0 0 1 2 8\n");
+  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_test_e.ele"), Contains("e.ele:2: point index 8 is out of range"));
+}
+
+TEST_CASE("Medit .mesh files are read; malformed ones name the line") {
+  const std::string ok = write_file("a.mesh",
+                                    "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n"
+                                    "0 1 0 1\n0 0 1 1\nTetrahedra\n1\n1 2 3 4 5\nEnd\n");
+  const Domain d = read_medit(ok);
+  CHECK(d.volume() == Approx(1.0 / 6));
+  CHECK(d.tet_region()[0] == 5);
+  const std::string bad = write_file("b.mesh",
+                                     "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n"
+                                     "0 1 0 1\n0 0 1 1\nTetrahedra\n1\n1 2 3 9 5\nEnd\n");
+  CHECK_THROWS_WITH(read_medit(bad), Contains("b.mesh:11: vertex index 9 is out of range"));
+  const std::string junk = write_file("c.mesh", "\x01\x02garbage\xff\n");
+  CHECK_THROWS_AS(read_medit(junk), InputError);
+}
+
+TEST_CASE("unknown domain specs are rejected") {
+  CHECK_THROWS_WITH(load_domain("cylinder"), Contains("unknown domain"));
+  CHECK_THROWS_WITH(load_domain("box:1,2"), Contains("expected 6 numbers"));
+  CHECK_THROWS_WITH(load_domain("torus:0.1,1"), Contains("R > r > 0"));
+}
+
+TEST_CASE("point location finds the containing tetrahedron") {
+  const Domain d = make_cube_grid(4);
+  CHECK(d.locate(Vec3(0.3, 0.6, 0.2)) >= 0);
+  CHECK(d.locate(Vec3(1.3, 0.6, 0.2)) < 0);
+}

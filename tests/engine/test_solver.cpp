@@ -1,0 +1,65 @@
+#include <catch2/catch.hpp>
+
+#include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/engine/solver.hpp"
+
+using namespace cvtmesh;
+
+namespace {
+// Within each stage (same stage name and p), energies never increase.
+void check_monotone(const std::vector<IterationRecord>& h) {
+  for (std::size_t k = 1; k < h.size(); ++k)
+    if (h[k].stage == h[k - 1].stage && h[k].p == h[k - 1].p) {
+      INFO("iteration " << k << " (" << h[k].stage << ", p = " << h[k].p << ")");
+      CHECK(h[k].energy <= h[k - 1].energy * (1 + 1e-12));
+    }
+}
+}  // namespace
+
+TEST_CASE("Lloyd then L-BFGS decrease the energy monotonically, p raised progressively") {
+  const Domain cube = make_cube_grid(4);
+  const Field field = make_field("constant", cube);
+  const Region region = Region::voi(cube);
+  const auto start = sample_seeds(cube, field, 150, 23);
+  SolverOptions opt;
+  opt.p = 4;
+  opt.lloyd_iterations = 10;
+  opt.max_iterations = 30;
+  const SolveResult r = optimise(start, region, field, opt);
+  check_monotone(r.history);
+  bool saw_p2 = false, saw_p4 = false;
+  for (const auto& h : r.history) {
+    saw_p2 |= h.stage == "descent" && h.p == 2;
+    saw_p4 |= h.stage == "descent" && h.p == 4;
+  }
+  CHECK(saw_p2);
+  CHECK(saw_p4);
+  const LpEnergy e(field, 4);
+  CHECK(evaluate(region, e, r.seeds).energy < evaluate(region, e, start).energy);
+}
+
+TEST_CASE("steepest descent with the preconditioner also decreases the energy") {
+  const Domain cube = make_cube_grid(3);
+  const Field field = make_field("radial", cube);
+  SolverOptions opt;
+  opt.p = 2;
+  opt.lloyd_iterations = 0;
+  opt.max_iterations = 15;
+  opt.descent = Descent::Steepest;
+  const SolveResult r = optimise(sample_seeds(cube, field, 80, 29), Region::voi(cube), field, opt);
+  check_monotone(r.history);
+  CHECK(r.iterations > 0);
+}
+
+TEST_CASE("invalid solver options are rejected") {
+  SolverOptions opt;
+  opt.p = 3;
+  CHECK_THROWS_AS(opt.validate(), std::invalid_argument);
+  opt.p = 0;
+  CHECK_THROWS_AS(opt.validate(), std::invalid_argument);
+  opt.p = 4;
+  opt.tolerance = -1;
+  CHECK_THROWS_AS(opt.validate(), std::invalid_argument);
+}
