@@ -1,1 +1,8 @@
-
+add_library(cvtmesh_postprocess
+  src/polymesh.cpp
+  src/build_mesh.cpp
+  src/mesh_check.cpp
+  src/atomic_file.cpp
+  src/vtu_writer.cpp)
+target_include_directories(cvtmesh_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine)

@@ -18,3 +18,6 @@ cvtmesh_test(test_engine
   engine/test_rvd.cpp
   engine/test_energy.cpp
   engine/test_solver.cpp)
+
+set(CVTMESH_TEST_LIBS cvtmesh_postprocess)
+cvtmesh_test(test_postprocess postprocess/test_mesh.cpp)

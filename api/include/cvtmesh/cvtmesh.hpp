@@ -1,0 +1,68 @@
+// cvtmesh's C++ API: fill a volume of interest with an anisotropic centroidal
+// Voronoi tessellation that follows a density and anisotropy field.
+//
+//   cvtmesh::Domain voi = cvtmesh::load_domain("torus");
+//   cvtmesh::Field field = cvtmesh::make_field("radial", voi);
+//   cvtmesh::Options opt;  opt.seeds = 5000;  opt.solver.p = 4;
+//   cvtmesh::Result r = cvtmesh::mesh(voi, field, opt);
+//   cvtmesh::write_vtu("out.vtu", r.mesh, r.cell_data);
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cvtmesh/engine/domain.hpp"
+#include "cvtmesh/engine/domain_io.hpp"
+#include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/engine/field.hpp"
+#include "cvtmesh/engine/solver.hpp"
+#include "cvtmesh/postprocess/polymesh.hpp"
+#include "cvtmesh/postprocess/vtu_writer.hpp"
+
+namespace cvtmesh {
+
+struct Options {
+  std::string method = "exact";   ///< "exact": the restricted diagram at every step
+  int seeds = 1000;               ///< number of seeds N
+  int threads = 0;                ///< 0 = all cores
+  std::uint64_t random_seed = 1;  ///< fixed default: the same input gives the same mesh
+  std::vector<Vec3> initial_seeds;  ///< optional: used instead of sampling
+  SolverOptions solver;           ///< p, iterations, tolerance, descent
+  /// Throws InputError naming the first invalid option.
+  void validate() const;
+};
+
+/// mean, standard deviation, min, max
+struct Statistics {
+  double mean = 0, std = 0, min = 0, max = 0;
+  static Statistics of(const std::vector<double>& v);
+};
+
+struct Report {
+  std::string method;
+  std::string domain, field;
+  int seeds = 0, cells = 0, p = 2, threads = 0;
+  double energy = 0;
+  double domain_volume = 0, cells_volume = 0;
+  bool valid = false;  ///< the mesh tiles the VOI and every cell is closed
+  double wall_seconds = 0;
+  int iterations = 0, evaluations = 0;
+  std::string status;  ///< converged, max_iterations, line_search_failed
+  Statistics grad_norm, shape_ratio;
+  std::vector<IterationRecord> history;
+};
+
+struct Result {
+  PolyMesh mesh;
+  std::vector<Vec3> seeds;          ///< N optimised seeds
+  std::vector<CellArray> cell_data; ///< seed_id, region, volume, energy, shape_ratio, grad_norm
+  Report report;
+};
+
+/// Runs the whole pipeline. Throws InputError for invalid options or fields.
+Result mesh(const Domain& domain, const Field& field, const Options& options);
+
+/// The report as a JSON document.
+std::string report_json(const Report& report);
+
+}  // namespace cvtmesh

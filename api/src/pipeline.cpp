@@ -1,0 +1,109 @@
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+
+#include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/parallel.hpp"
+#include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/postprocess/build_mesh.hpp"
+#include "cvtmesh/postprocess/mesh_check.hpp"
+
+namespace cvtmesh {
+
+namespace {
+
+// sqrt(largest / smallest eigenvalue) of a cell's covariance: 1 for a ball-like cell.
+double shape_ratio(const Mat3& covariance) {
+  const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(covariance).eigenvalues();
+  return ev.minCoeff() > 0 ? std::sqrt(ev.maxCoeff() / ev.minCoeff()) : INFINITY;
+}
+
+}  // namespace
+
+void Options::validate() const {
+  if (method != "exact") throw InputError("unknown method '" + method + "' (expected exact)");
+  if (seeds < 1) throw InputError("the number of seeds must be at least 1 (got " + std::to_string(seeds) + ")");
+  if (seeds > 50000000) throw InputError("the number of seeds " + std::to_string(seeds) + " exceeds 50,000,000");
+  if (threads < 0) throw InputError("threads must be >= 0");
+  for (const Vec3& s : initial_seeds)
+    if (!s.allFinite()) throw InputError("initial seeds must be finite");
+  try {
+    solver.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+Statistics Statistics::of(const std::vector<double>& v) {
+  Statistics s;
+  if (v.empty()) return s;
+  s.min = s.max = v[0];
+  double sum = 0, sq = 0;
+  for (double x : v) {
+    sum += x;
+    sq += x * x;
+    s.min = std::min(s.min, x);
+    s.max = std::max(s.max, x);
+  }
+  s.mean = sum / v.size();
+  s.std = std::sqrt(std::max(0.0, sq / v.size() - s.mean * s.mean));
+  return s;
+}
+
+Result mesh(const Domain& domain, const Field& field, const Options& options) {
+  options.validate();
+  validate_field(field, domain, options.solver.p);
+  const ThreadLimit limit(options.threads);
+  const auto start = std::chrono::steady_clock::now();
+  const Region region = Region::voi(domain);
+
+  std::vector<Vec3> seeds = options.initial_seeds.empty()
+                                ? sample_seeds(domain, field, options.seeds, options.random_seed)
+                                : options.initial_seeds;
+  SolveResult solved = optimise(std::move(seeds), region, field, options.solver);
+
+  Result out;
+  out.seeds = std::move(solved.seeds);
+  const Evaluation ev = evaluate(region, LpEnergy(field, options.solver.p, options.solver.cubature_margin), out.seeds);
+  out.mesh = build_mesh(region, out.seeds);
+  const MeshCheck check = check_mesh(out.mesh, domain.volume());
+
+  const int cells = out.mesh.cell_count();
+  std::vector<double> seed_id(cells), reg(cells), energy(cells), ratio(cells), grad(cells);
+  for (int c = 0; c < cells; ++c) {
+    const int i = out.mesh.cell_seed[c];
+    seed_id[c] = i;
+    reg[c] = out.mesh.cell_region[c];
+    energy[c] = ev.cell[i].energy;
+    ratio[c] = shape_ratio(ev.cell[i].covariance);
+    grad[c] = ev.gradient[i].norm();
+  }
+  out.cell_data = {{"seed_id", seed_id}, {"region", reg}, {"volume", check.cell_volume},
+                   {"energy", energy}, {"shape_ratio", ratio}, {"grad_norm", grad}};
+
+  Report& r = out.report;
+  r.method = options.method;
+  r.domain = domain.source();
+  r.field = field.name();
+  r.seeds = static_cast<int>(out.seeds.size());
+  r.cells = cells;
+  r.p = options.solver.p;
+  r.threads = ThreadLimit::active();
+  r.energy = ev.energy;
+  r.domain_volume = domain.volume();
+  r.cells_volume = check.total_volume;
+  r.valid = check.valid;
+  r.iterations = solved.iterations;
+  r.evaluations = solved.evaluations + 1;
+  r.status = to_string(solved.status);
+  std::vector<double> all_grad(out.seeds.size());
+  for (std::size_t i = 0; i < out.seeds.size(); ++i) all_grad[i] = ev.gradient[i].norm();
+  r.grad_norm = Statistics::of(all_grad);
+  r.shape_ratio = Statistics::of(ratio);
+  r.history = std::move(solved.history);
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace cvtmesh

@@ -1,0 +1,38 @@
+#include <nlohmann/json.hpp>
+
+#include "cvtmesh/cvtmesh.hpp"
+
+namespace cvtmesh {
+
+namespace {
+nlohmann::json stats(const Statistics& s) {
+  return {{"mean", s.mean}, {"std", s.std}, {"min", s.min}, {"max", s.max}};
+}
+}  // namespace
+
+std::string report_json(const Report& r) {
+  nlohmann::json j;
+  j["method"] = r.method;
+  j["domain"] = r.domain;
+  j["field"] = r.field;
+  j["seeds"] = r.seeds;
+  j["cells"] = r.cells;
+  j["p"] = r.p;
+  j["energy"] = r.energy;
+  j["domain_volume"] = r.domain_volume;
+  j["cells_volume"] = r.cells_volume;
+  j["valid"] = r.valid;
+  j["wall_seconds"] = r.wall_seconds;
+  j["iterations"] = r.iterations;
+  j["evaluations"] = r.evaluations;
+  j["threads"] = r.threads;
+  j["status"] = r.status;
+  j["grad_norm"] = stats(r.grad_norm);
+  j["shape_ratio"] = stats(r.shape_ratio);
+  j["history"] = nlohmann::json::array();
+  for (const auto& h : r.history)
+    j["history"].push_back({{"seconds", h.seconds}, {"energy", h.energy}, {"stage", h.stage}, {"p", h.p}});
+  return j.dump(2) + "\n";
+}
+
+}  // namespace cvtmesh

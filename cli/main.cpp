@@ -1,0 +1,162 @@
+// cvtmesh: the command line over the C++ API.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cases.hpp"
+#include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/parallel.hpp"
+#include "cvtmesh/engine/seeds_io.hpp"
+#include "cvtmesh/postprocess/atomic_file.hpp"
+
+namespace {
+
+using namespace cvtmesh;
+
+struct RunArgs {
+  std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs";
+  std::string out = "mesh.vtu", report, seeds_out, seeds_in;
+  int seeds = 1000, p = 2, threads = 0, max_iter = 100, lloyd_iter = 20;
+  std::uint64_t seed = 1;
+  double tolerance = 1e-3;
+  bool quiet = false;
+};
+
+struct EnergyArgs {
+  std::string domain = "box", field = "iso", seeds_in, gradient_out;
+  int p = 2, threads = 0;
+};
+
+void write_text(const std::string& path, const std::string& text) {
+  AtomicFile f(path);
+  f.stream() << text;
+  f.commit();
+}
+
+int run(RunArgs a, const CLI::App& cmd) {
+  if (!a.case_name.empty()) {
+    const cli::Case& c = cli::find_case(a.case_name);
+    if (cmd.count("--domain") == 0) a.domain = c.domain;
+    if (cmd.count("--field") == 0) a.field = c.field;
+    if (cmd.count("--seeds") == 0) a.seeds = c.seeds;
+    if (cmd.count("--p") == 0) a.p = c.p;
+  }
+  if (a.descent != "lbfgs" && a.descent != "steepest")
+    throw InputError("--descent must be lbfgs or steepest (got '" + a.descent + "')");
+  const Domain domain = load_domain(a.domain);
+  const Field field = make_field(a.field, domain);
+  Options opt;
+  opt.method = a.method;
+  opt.seeds = a.seeds;
+  opt.threads = a.threads;
+  opt.random_seed = a.seed;
+  if (!a.seeds_in.empty()) {
+    opt.initial_seeds = read_points(a.seeds_in);
+    opt.seeds = static_cast<int>(opt.initial_seeds.size());
+  }
+  opt.solver.p = a.p;
+  opt.solver.max_iterations = a.max_iter;
+  opt.solver.lloyd_iterations = a.lloyd_iter;
+  opt.solver.tolerance = a.tolerance;
+  opt.solver.descent = a.descent == "steepest" ? Descent::Steepest : Descent::LBFGS;
+  if (!a.quiet)
+    opt.solver.on_iteration = [](const IterationRecord& r) {
+      std::fprintf(stderr, "%-7s p=%-2d iter %4d  energy %.10e  |grad| %.3e  %.2fs\n", r.stage.c_str(), r.p,
+                   r.iteration, r.energy, r.grad_norm, r.seconds);
+    };
+  const Result res = mesh(domain, field, opt);
+  if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data);
+  if (!a.report.empty()) write_text(a.report, report_json(res.report));
+  if (!a.seeds_out.empty()) write_points(a.seeds_out, res.seeds);
+  const Report& r = res.report;
+  std::printf("%s: %d cells, energy %.17g, volume %.17g of %.17g, %s, %s, %.2f s\n", r.method.c_str(), r.cells,
+              r.energy, r.cells_volume, r.domain_volume, r.valid ? "valid" : "INVALID", r.status.c_str(),
+              r.wall_seconds);
+  return r.valid ? 0 : 1;
+}
+
+int energy(const EnergyArgs& a) {
+  const Domain domain = load_domain(a.domain);
+  const Field field = make_field(a.field, domain);
+  SolverOptions check;
+  check.p = a.p;
+  try {
+    check.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  validate_field(field, domain, a.p);
+  const std::vector<Vec3> seeds = read_points(a.seeds_in);
+  const ThreadLimit limit(a.threads);
+  const Evaluation ev = evaluate(Region::voi(domain), LpEnergy(field, a.p), seeds);
+  if (!a.gradient_out.empty()) write_points(a.gradient_out, ev.gradient);
+  std::printf("energy %.17g\n", ev.energy);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cvtmesh: anisotropic centroidal Voronoi tessellations of tetrahedral volumes"};
+  app.require_subcommand(1);
+  RunArgs ra;
+  CLI::App* run_cmd = app.add_subcommand("run", "optimise seeds and write the polyhedral mesh");
+  std::string case_help = "a preset of the paper's cases:";
+  for (const auto& c : cvtmesh::cli::cases())
+    case_help += "\n  " + c.name + " (" + c.domain + ", " + c.field + ", N=" + std::to_string(c.seeds) +
+                 ", p=" + std::to_string(c.p) + "): " + c.what;
+  run_cmd->add_option("--case", ra.case_name, case_help);
+  run_cmd->add_option("--domain", ra.domain,
+                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere-hole | cube20 | file.node/.ele/.mesh")
+      ->capture_default_str();
+  run_cmd->add_option("--field", ra.field, "iso | constant | radial[:cx,cy,cz] | levy | cylinder | periodic")
+      ->capture_default_str();
+  run_cmd->add_option("--seeds", ra.seeds, "number of seeds N")->capture_default_str();
+  run_cmd->add_option("--p", ra.p, "the power p of the Lp energy, even >= 2")->capture_default_str();
+  run_cmd->add_option("--method", ra.method, "exact")->capture_default_str();
+  run_cmd->add_option("--threads", ra.threads, "worker threads (0 = all cores)")->capture_default_str();
+  run_cmd->add_option("--seed", ra.seed, "random seed of the initial sampling")->capture_default_str();
+  run_cmd->add_option("--max-iter", ra.max_iter, "iterations per descent stage")->capture_default_str();
+  run_cmd->add_option("--lloyd-iter", ra.lloyd_iter, "Lloyd iterations before the descent")->capture_default_str();
+  run_cmd->add_option("--tolerance", ra.tolerance, "stop when seeds move less than this times (V/N)^(1/3)")
+      ->capture_default_str();
+  run_cmd->add_option("--descent", ra.descent, "lbfgs | steepest")->capture_default_str();
+  run_cmd->add_option("--out", ra.out, "the mesh (VTU); empty to skip")->capture_default_str();
+  run_cmd->add_option("--report", ra.report, "a JSON report");
+  run_cmd->add_option("--seeds-out", ra.seeds_out, "the optimised seeds, one 'x y z' per line");
+  run_cmd->add_option("--seeds-in", ra.seeds_in, "initial seeds instead of sampling");
+  run_cmd->add_flag("--quiet", ra.quiet, "no progress lines on stderr");
+
+  EnergyArgs ea;
+  CLI::App* energy_cmd = app.add_subcommand("energy", "evaluate f_CVT and its gradient at given seeds");
+  energy_cmd->add_option("--domain", ea.domain, "as for run")->capture_default_str();
+  energy_cmd->add_option("--field", ea.field, "as for run")->capture_default_str();
+  energy_cmd->add_option("--p", ea.p, "the power p")->capture_default_str();
+  energy_cmd->add_option("--seeds-in", ea.seeds_in, "seeds, one 'x y z' per line")->required();
+  energy_cmd->add_option("--gradient-out", ea.gradient_out, "the gradient, one line per seed");
+  energy_cmd->add_option("--threads", ea.threads, "worker threads (0 = all cores)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "cvtmesh: error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    if (*run_cmd) return run(ra, *run_cmd);
+    return energy(ea);
+  } catch (const cvtmesh::InputError& e) {
+    std::cerr << "cvtmesh: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cvtmesh: error: " << e.what() << "\n";
+    return 3;
+  }
+}

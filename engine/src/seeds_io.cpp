@@ -1,0 +1,51 @@
+#include "cvtmesh/engine/seeds_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "cvtmesh/engine/error.hpp"
+
+namespace cvtmesh {
+
+std::vector<Vec3> read_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::vector<Vec3> pts;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    std::istringstream s(line);
+    Vec3 p;
+    std::string extra;
+    if (!(s >> p.x() >> p.y() >> p.z()) || (s >> extra) || !p.allFinite())
+      throw InputError(path + ":" + std::to_string(number) + ": expected three finite numbers 'x y z'");
+    pts.push_back(p);
+  }
+  if (pts.empty()) throw InputError(path + ": no points");
+  return pts;
+}
+
+void write_points(const std::string& path, const std::vector<Vec3>& points) {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError(path + ": cannot write");
+    out.precision(17);
+    for (const Vec3& p : points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    if (!out.flush()) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": writing failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": writing failed");
+  }
+}
+
+}  // namespace cvtmesh

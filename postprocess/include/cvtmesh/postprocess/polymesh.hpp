@@ -1,0 +1,29 @@
+// The final conforming polyhedral mesh: points shared by all cells that meet
+// there, each face stored once with its owner and neighbour cells.
+#pragma once
+#include <vector>
+
+#include "cvtmesh/engine/geometry.hpp"
+
+namespace cvtmesh {
+
+struct PolyMesh {
+  std::vector<Vec3> points;
+  /// Face f's point loop is face_points[face_offset[f], face_offset[f+1]),
+  /// counter-clockwise seen from outside its owner (normal owner -> neighbour).
+  std::vector<int> face_offset = {0};
+  std::vector<int> face_points;
+  std::vector<int> owner;      ///< #faces, cell index
+  std::vector<int> neighbour;  ///< #faces, cell index or -1 on the boundary
+  std::vector<int> cell_seed;  ///< #cells: the seed each cell belongs to
+  std::vector<int> cell_region;  ///< #cells: the VOI region id (0 without one)
+
+  int cell_count() const { return static_cast<int>(cell_seed.size()); }
+  int face_count() const { return static_cast<int>(owner.size()); }
+  int face_size(int f) const { return face_offset[f + 1] - face_offset[f]; }
+  const int* face_begin(int f) const { return face_points.data() + face_offset[f]; }
+  /// The faces of each cell (built on demand): #cells lists of face ids.
+  std::vector<std::vector<int>> cell_faces() const;
+};
+
+}  // namespace cvtmesh

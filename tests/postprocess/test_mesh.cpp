@@ -1,0 +1,85 @@
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <random>
+#include <set>
+
+#include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/domain_io.hpp"
+#include "cvtmesh/engine/field.hpp"
+#include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/postprocess/build_mesh.hpp"
+#include "cvtmesh/postprocess/mesh_check.hpp"
+#include "cvtmesh/postprocess/vtu_writer.hpp"
+
+using namespace cvtmesh;
+
+namespace {
+void check_conforming(const Region& region, const std::vector<Vec3>& seeds) {
+  const PolyMesh mesh = build_mesh(region, seeds);
+  const MeshCheck check = check_mesh(mesh, region.volume());
+  for (const auto& p : check.problems) UNSCOPED_INFO(p);
+  CHECK(check.valid);
+  CHECK(check.open_cells == 0);
+  CHECK(check.total_volume == Approx(region.volume()).epsilon(1e-9));
+  // Each interior face joins two distinct cells; each pair of cells shares at most one face
+  // in a convex region.
+  for (int f = 0; f < mesh.face_count(); ++f) CHECK(mesh.owner[f] != mesh.neighbour[f]);
+}
+}  // namespace
+
+TEST_CASE("meshes of a box region are conforming and tile it") {
+  Box b;
+  b.hi = Vec3(1, 2, 0.5);
+  const Domain cube = make_cube_grid(2);
+  check_conforming(Region::of_box(b), sample_seeds(b, make_field("iso", cube), 300, 31));
+}
+
+TEST_CASE("meshes of a convex VOI are conforming and tile it") {
+  const Domain cube = make_cube_grid(5);
+  check_conforming(Region::voi(cube), sample_seeds(cube, make_field("levy", cube), 400, 37));
+}
+
+TEST_CASE("meshes of non-convex VOIs are conforming and tile them") {
+  SECTION("torus") {
+    const Domain torus = load_domain("torus");
+    check_conforming(Region::voi(torus), sample_seeds(torus, make_field("iso", torus), 500, 41));
+  }
+  SECTION("sphere with a hole") {
+    const Domain hole = load_domain("sphere-hole");
+    check_conforming(Region::voi(hole), sample_seeds(hole, make_field("iso", hole), 400, 43));
+  }
+}
+
+TEST_CASE("neighbouring cells share face points, not copies of them") {
+  const Domain cube = make_cube_grid(3);
+  const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 100, 47));
+  // Points are unique: no two points at the same place.
+  std::set<std::array<double, 3>> seen;
+  for (const Vec3& p : mesh.points) CHECK(seen.insert({p.x(), p.y(), p.z()}).second);
+}
+
+TEST_CASE("a mesh with a missing face is reported open") {
+  const Domain cube = make_cube_grid(2);
+  PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 30, 53));
+  mesh.owner.pop_back();
+  mesh.neighbour.pop_back();
+  mesh.face_offset.pop_back();
+  mesh.face_points.resize(mesh.face_offset.back());
+  const MeshCheck check = check_mesh(mesh, cube.volume());
+  CHECK_FALSE(check.valid);
+  CHECK(check.open_cells >= 1);
+}
+
+TEST_CASE("the VTU writer writes whole files with one value per cell") {
+  const Domain cube = make_cube_grid(2);
+  const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 20, 59));
+  const std::string path = "/tmp/cvtmesh_test_mesh.vtu";
+  std::vector<double> ids(mesh.cell_seed.begin(), mesh.cell_seed.end());
+  write_vtu(path, mesh, {{"seed_id", ids}});
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text.find("NumberOfCells=\"" + std::to_string(mesh.cell_count()) + "\"") != std::string::npos);
+  CHECK(text.find("faceoffsets") != std::string::npos);
+  CHECK_THROWS(write_vtu(path, mesh, {{"bad", {1.0}}}));
+  CHECK_THROWS(write_vtu("/nonexistent-dir/x.vtu", mesh, {}));
+}

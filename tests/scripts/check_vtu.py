@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Reads a cvtmesh VTU with VTK itself and checks it: no VTK warnings or
+errors, the expected cell count, polyhedral cells whose volumes (by VTK's
+vtkPolyhedron) sum to the expected volume, and the documented cell arrays.
+
+usage: check_vtu.py mesh.vtu [--cells N] [--volume V] [--arrays a,b,c]
+"""
+import argparse
+import sys
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+
+
+class ErrorObserver:
+    def __init__(self):
+        self.messages = []
+
+    def __call__(self, obj, event):
+        self.messages.append(event)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("path")
+    ap.add_argument("--cells", type=int)
+    ap.add_argument("--volume", type=float)
+    ap.add_argument("--arrays", default="")
+    a = ap.parse_args()
+
+    out = vtk.vtkStringOutputWindow()
+    vtk.vtkOutputWindow.SetInstance(out)
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    obs = ErrorObserver()
+    reader.AddObserver("ErrorEvent", obs)
+    reader.AddObserver("WarningEvent", obs)
+    reader.SetFileName(a.path)
+    reader.Update()
+    grid = reader.GetOutput()
+    problems = []
+    if obs.messages or out.GetOutput().strip():
+        problems.append("VTK reported: " + out.GetOutput().strip()[:500])
+    n = grid.GetNumberOfCells()
+    if a.cells is not None and n != a.cells:
+        problems.append(f"{n} cells, expected {a.cells}")
+    for c in range(n):
+        if grid.GetCellType(c) != vtk.VTK_POLYHEDRON:
+            problems.append(f"cell {c} is not a polyhedron")
+            break
+    # Volumes from the face stream as VTK parsed it (divergence theorem): each
+    # cell's faces must be oriented outwards for its volume to be positive.
+    pts = numpy_support.vtk_to_numpy(grid.GetPoints().GetData())
+    stream = numpy_support.vtk_to_numpy(grid.GetFaces())
+    where = numpy_support.vtk_to_numpy(grid.GetFaceLocations())
+    total = 0.0
+    for c in range(n):
+        k = where[c]
+        nfaces = stream[k]
+        k += 1
+        vol = 0.0
+        for _ in range(nfaces):
+            m = stream[k]
+            loop = pts[stream[k + 1:k + 1 + m]]
+            k += 1 + m
+            o = loop[0]
+            for j in range(1, m - 1):
+                vol += np.dot(o, np.cross(loop[j], loop[j + 1])) / 6.0
+        if vol <= 0:
+            problems.append(f"cell {c} has volume {vol} (faces not oriented outwards)")
+            break
+        total += vol
+    if a.volume is not None and abs(total - a.volume) > 1e-8 * a.volume:
+        problems.append(f"VTK volumes sum to {total!r}, expected {a.volume!r}")
+    cd = grid.GetCellData()
+    for name in filter(None, a.arrays.split(",")):
+        arr = cd.GetArray(name)
+        if arr is None or arr.GetNumberOfTuples() != n:
+            problems.append(f"cell array {name} missing or of the wrong size")
+    if out.GetOutput().strip() and not any(p.startswith("VTK reported") for p in problems):
+        problems.append("VTK reported: " + out.GetOutput().strip()[:500])
+    if problems:
+        print("\n".join(problems))
+        return 1
+    print(f"ok: {n} polyhedra, volume {total:.17g}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
