@@ -6,7 +6,7 @@ function(cvtmesh_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:cvtmesh_test_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${CVTMESH_TEST_LIBS})
   target_compile_definitions(${name} PRIVATE CVTMESH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-                                             CVTMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                             CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
   catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -21,3 +21,13 @@ cvtmesh_test(test_engine
 
 set(CVTMESH_TEST_LIBS cvtmesh_postprocess)
 cvtmesh_test(test_postprocess postprocess/test_mesh.cpp)
+
+set(CVTMESH_TEST_LIBS cvtmesh_api)
+cvtmesh_test(test_api api/test_regression.cpp)
+
+set(CVTMESH_TEST_LIBS "")
+cvtmesh_test(test_cli cli/test_cli.cpp)
+add_dependencies(test_cli cvtmesh)
+
+add_test(NAME example_embed COMMAND cvtmesh-example-embed 300 ${CMAKE_CURRENT_BINARY_DIR}/example_torus.vtu)
+set_tests_properties(example_embed PROPERTIES TIMEOUT 300)

@@ -1,0 +1,31 @@
+// Shared helpers of the benchmark harness: timing, medians, arguments.
+#pragma once
+#include <algorithm>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace cvtmesh::bench {
+
+struct Args {
+  int seeds = 0;    ///< 0: the benchmark's default
+  int p = 0;        ///< 0: the benchmark's default
+  int threads = 0;  ///< 0: the benchmark's default
+  int repeats = 5;
+};
+
+template <class F>
+double seconds(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+nlohmann::json core(const Args& args);
+
+}  // namespace cvtmesh::bench

@@ -1,0 +1,64 @@
+// cvtmesh-bench core: where the exact method's time goes on test5-constant
+// (cube20, constant anisotropy), N = 10,000 seeds, p = 4, 2 threads.
+#include "bench.hpp"
+
+#include <chrono>
+
+#include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/parallel.hpp"
+#include "cvtmesh/engine/rvd.hpp"
+#include "cvtmesh/engine/sampling.hpp"
+
+namespace cvtmesh::bench {
+
+nlohmann::json core(const Args& args) {
+  const int n = args.seeds > 0 ? args.seeds : 10000;
+  const int p = args.p > 0 ? args.p : 4;
+  const int threads = args.threads > 0 ? args.threads : 2;
+  const ThreadLimit limit(threads);
+  const Domain cube = make_cube_grid(20);
+  const Field field = make_field("constant", cube);
+  const Region region = Region::voi(cube);
+
+  // A realistic configuration: the seeds after Lloyd, as the descent sees them.
+  SolverOptions lloyd_only;
+  lloyd_only.p = 2;
+  lloyd_only.lloyd_iterations = 10;
+  lloyd_only.max_iterations = 0;
+  const std::vector<Vec3> seeds = optimise(sample_seeds(cube, field, n, 1), region, field, lloyd_only).seeds;
+
+  const LpEnergy energy(field, p);
+  std::vector<double> eval, delaunay, clipping;
+  for (int r = 0; r < args.repeats; ++r) {
+    eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));
+    delaunay.push_back(seconds([&] { delaunay_neighbours(seeds); }));
+    const RestrictedDiagram rvd(region, seeds);
+    clipping.push_back(seconds([&] {
+      parallel_for(seeds.size(), [&](std::size_t i) {
+        thread_local std::vector<ConvexCell> pieces;
+        rvd.cell(static_cast<int>(i), pieces);
+      });
+    }));
+  }
+  Options opt;
+  opt.seeds = n;
+  opt.threads = threads;
+  opt.solver.p = p;
+  Report report;
+  const double solve = seconds([&] { report = mesh(cube, field, opt).report; });
+
+  const double e = median(eval), d = median(delaunay), c = median(clipping);
+  return {{"benchmark", "core"},       {"case", "test5-constant"},
+          {"seeds", n},                {"p", p},
+          {"threads", threads},        {"repeats", args.repeats},
+          {"eval_seconds", e},         {"evals_per_second", 1.0 / e},
+          {"solve_seconds", solve},    {"solve_iterations", report.iterations},
+          {"solve_evaluations", report.evaluations}, {"solve_status", report.status},
+          {"energy", report.energy},   {"valid", report.valid},
+          {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}},
+          {"targets", {{"eval_seconds", 0.3}, {"solve_seconds", 60.0}}}};
+}
+
+}  // namespace cvtmesh::bench

@@ -1,0 +1,95 @@
+// Regression tests of the whole exact pipeline on the box and the torus.
+#include <catch2/catch.hpp>
+
+#include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/builtin_domains.hpp"
+
+using namespace cvtmesh;
+
+namespace {
+
+Options small_run(int p) {
+  Options opt;
+  opt.seeds = 500;
+  opt.solver.p = p;
+  opt.solver.lloyd_iterations = 10;
+  opt.solver.max_iterations = 15;
+  return opt;
+}
+
+void check_run(const Result& r, const Domain& d) {
+  // Energies never increase within a stage.
+  const auto& h = r.report.history;
+  for (std::size_t k = 1; k < h.size(); ++k)
+    if (h[k].stage == h[k - 1].stage && h[k].p == h[k - 1].p) CHECK(h[k].energy <= h[k - 1].energy * (1 + 1e-12));
+  // The cells tile the VOI and every cell closes up (facet pairing).
+  CHECK(r.report.valid);
+  CHECK(r.report.cells_volume == Approx(d.volume()).epsilon(1e-9));
+  CHECK(r.report.cells == 500);
+}
+
+}  // namespace
+
+// Stored energies: computed by this code at the commit that added the test.
+// Tolerance 1e-6 relative: the pipeline is deterministic (fixed seed, sums in
+// seed order), so only a change of compiler or of floating-point environment
+// may move it, and such a change should be looked at.
+constexpr double REGRESSION_BOX_ENERGY = 4.4760690286779111e-06;
+constexpr double REGRESSION_TORUS_ENERGY = 0.00014566590306669728;
+
+TEST_CASE("regression: box, constant anisotropy, p = 4, N = 500") {
+  const Domain box = load_domain("box");
+  const Result r = mesh(box, make_field("constant", box), small_run(4));
+  check_run(r, box);
+  CHECK(r.report.energy == Approx(REGRESSION_BOX_ENERGY).epsilon(1e-6));
+}
+
+TEST_CASE("regression: torus, radial anisotropy, p = 4, N = 500") {
+  const Domain torus = load_domain("torus");
+  const Result r = mesh(torus, make_field("radial", torus), small_run(4));
+  check_run(r, torus);
+  CHECK(r.report.energy == Approx(REGRESSION_TORUS_ENERGY).epsilon(1e-6));
+}
+
+TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
+  const Domain box = make_cube_grid(4);
+  const Field field = make_field("levy", box);
+  Options opt = small_run(4);
+  opt.seeds = 200;
+  opt.solver.max_iterations = 5;
+  opt.threads = 1;
+  const Result one = mesh(box, field, opt);
+  opt.threads = 2;
+  const Result two = mesh(box, field, opt);
+  REQUIRE(one.seeds.size() == two.seeds.size());
+  for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
+  CHECK(one.mesh.face_points == two.mesh.face_points);
+  CHECK(one.report.energy == two.report.energy);
+}
+
+TEST_CASE("invalid options and fields are rejected at the API boundary") {
+  const Domain box = make_cube_grid(2);
+  const Field iso = make_field("iso", box);
+  Options opt;
+  opt.seeds = 0;
+  CHECK_THROWS_AS(mesh(box, iso, opt), InputError);
+  opt.seeds = 100000000;
+  CHECK_THROWS_AS(mesh(box, iso, opt), InputError);
+  opt.seeds = 10;
+  opt.solver.p = 5;
+  CHECK_THROWS_AS(mesh(box, iso, opt), InputError);
+  opt.solver.p = 2;
+  opt.method = "magic";
+  CHECK_THROWS_AS(mesh(box, iso, opt), InputError);
+  opt.method = "exact";
+  const Field negative("neg", [](const Vec3& y) { return y.x() - 0.5; },
+                       [](const Vec3&) -> Mat3 { return Mat3::Identity(); },
+                       [](const Vec3&) -> Vec3 { return Vec3::Ones(); });
+  CHECK_THROWS_WITH(mesh(box, negative, opt), Catch::Matchers::Contains("not positive"));
+  const Field nan("nan", [](const Vec3&) { return 1.0; },
+                  [](const Vec3& y, int) -> Mat3 { return y.x() > 0.7 ? Mat3(Mat3::Constant(NAN)) : Mat3(Mat3::Identity()); });
+  CHECK_THROWS_WITH(mesh(box, nan, opt), Catch::Matchers::Contains("not finite"));
+  const Field singular("singular", [](const Vec3&) { return 1.0; },
+                       [](const Vec3&, int) -> Mat3 { return Mat3::Zero(); });
+  CHECK_THROWS_WITH(mesh(box, singular, opt), Catch::Matchers::Contains("singular"));
+}
