@@ -19,7 +19,7 @@ using namespace cvtmesh;
 struct RunArgs {
   std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs";
   std::string out = "mesh.vtu", report, seeds_out, seeds_in;
-  int seeds = 1000, p = 2, threads = 0, max_iter = 100, lloyd_iter = 20;
+  int seeds = 1000, p = 2, threads = 0, max_iter = 50, lloyd_iter = 20;
   std::uint64_t seed = 1;
   double tolerance = 1e-3;
   bool quiet = false;

@@ -75,8 +75,14 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
     return ClipResult::Vanished;
   }
 
-  ConvexCell out;
-  out.vertex_.reserve(nv + 8);
+  // The result is built in a per-thread scratch cell and swapped in, so that
+  // buffers are reused from clip to clip instead of reallocated.
+  thread_local ConvexCell out;
+  out.vertex_.clear();
+  out.loop_.clear();
+  out.begin_.clear();
+  out.face_plane_.clear();
+  out.face_tag_.clear();
   thread_local std::vector<char> on_plane;  // by new vertex id
   on_plane.clear();
   for (int v = 0; v < nv; ++v) {
@@ -160,8 +166,16 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
     *this = ConvexCell();
     return ClipResult::Vanished;
   }
-  *this = std::move(out);
+  swap(out);
   return ClipResult::Clipped;
+}
+
+void ConvexCell::swap(ConvexCell& other) {
+  vertex_.swap(other.vertex_);
+  loop_.swap(other.loop_);
+  begin_.swap(other.begin_);
+  face_plane_.swap(other.face_plane_);
+  face_tag_.swap(other.face_tag_);
 }
 
 Vec3 ConvexCell::vertex_mean() const {

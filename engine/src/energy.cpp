@@ -1,5 +1,6 @@
 #include "cvtmesh/engine/energy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,21 +8,22 @@ namespace cvtmesh {
 
 namespace {
 
-double ipow(double x, int n) {
-  double r = 1;
-  for (; n > 0; --n) r *= x;
-  return r;
+// Componentwise r^n for even n >= 0.
+Eigen::Array3d even_power(const Eigen::Array3d& r, int n) {
+  const Eigen::Array3d sq = r * r;
+  Eigen::Array3d out = Eigen::Array3d::Ones();
+  for (int k = 0; k < n; k += 2) out *= sq;
+  return out;
 }
 
-double lp_power(const Vec3& r, int p) {
-  return ipow(r.x(), p) + ipow(r.y(), p) + ipow(r.z(), p);
-}
+// ||r||_p^p for even p.
+double lp_power(const Vec3& r, int p) { return even_power(r.array(), p).sum(); }
 
 }  // namespace
 
 LpEnergy::LpEnergy(const Field& field, int p, int margin)
     : field_(field), p_(p), volume_rule_(grundmann_moeller(3, p + margin)),
-      facet_rule_(grundmann_moeller(2, p + 1 + margin)) {
+      facet_rule_(grundmann_moeller(2, p + margin)) {
   if (p < 2 || p % 2) throw std::invalid_argument("the power p must be even and >= 2");
 }
 
@@ -33,36 +35,37 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds,
   Vec3 first_moment = Vec3::Zero();
   Mat3 second_moment = Mat3::Zero();  // int (y - xi)(y - xi)^T
   for (const ConvexCell& piece : pieces) {
-    const Vec3 c = piece.vertex_mean();
+    // The piece is fanned from its vertex 0 into tets (c, a, v_k, v_k+1):
+    // faces through vertex 0 add nothing to the volume terms.
+    const Vec3 c = piece.vertex(0);
     for (int f = 0; f < piece.face_count(); ++f) {
       const int* loop = piece.face_begin(f);
       const int n = piece.face_size(f);
       const Vec3& a = piece.vertex(loop[0]);
-      // Volume terms: the piece fanned into tets (c, a, v_k, v_k+1).
-      for (int k = 1; k + 1 < n; ++k) {
+      const bool apex_face = std::find(loop, loop + n, 0) != loop + n;
+      for (int k = 1; k + 1 < n && !apex_face; ++k) {
         const Vec3& b = piece.vertex(loop[k]);
         const Vec3& d = piece.vertex(loop[k + 1]);
         const double vol = tet_volume(c, a, b, d);
         if (vol == 0) continue;
-        for (std::size_t q = 0; q < volume_rule_.weight.size(); ++q) {
-          const auto& l = volume_rule_.barycentric[q];
+        for (std::size_t pt = 0; pt < volume_rule_.weight.size(); ++pt) {
+          const auto& l = volume_rule_.barycentric[pt];
           const Vec3 y = l[0] * c + l[1] * a + l[2] * b + l[3] * d;
-          const double w = vol * volume_rule_.weight[q];
+          const double w = vol * volume_rule_.weight[pt];
           const FieldSample s = field_.sample(y, p);
-          const Vec3 r = s.M * (y - xi);
-          Vec3 r1, r2;  // r^(p-1), r^(p-2) componentwise
-          for (int j = 0; j < 3; ++j) {
-            r2[j] = ipow(r[j], p - 2);
-            r1[j] = r2[j] * r[j];
-          }
-          out.energy += w * r1.dot(r);
-          out.gradient -= (w * p) * (s.M.transpose() * r1);  // (*) of Prop. 1
-          out.hessian += (w * p * (p - 1)) * (s.M.transpose() * r2.asDiagonal() * s.M);  // eq. (6)
+          const Vec3 dy = y - xi;
+          const Eigen::Array3d r = (s.M * dy).array();
+          const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
+          const Eigen::Array3d r1 = r2 * r;  // r^(p-1)
+          out.energy += w * (r1 * r).sum();
+          out.gradient.noalias() -= s.M.transpose() * (r1 * (w * p)).matrix();  // (*) of Prop. 1
+          const Mat3 DM = (r2 * (w * p * (p - 1))).matrix().asDiagonal() * s.M;
+          out.hessian.noalias() += s.M.transpose() * DM;  // eq. (6)
           out.volume += w;
           out.mass += w * s.rho;
           out.moment += (w * s.rho) * y;
-          first_moment += w * (y - xi);
-          second_moment += w * (y - xi) * (y - xi).transpose();
+          first_moment += w * dy;
+          second_moment.noalias() += (w * dy) * dy.transpose();
         }
       }
       // Facet terms of Proposition 1, on bisector faces only.

@@ -22,7 +22,7 @@ FieldSample Field::sample(const Vec3& y, int p) const {
     return s;
   }
   const Vec3 mu = mu_(y);
-  const double scale = std::pow(s.rho, 1.0 / p) / mu.maxCoeff();  // eq. (10)
+  const double scale = (s.rho == 1.0 ? 1.0 : std::pow(s.rho, 1.0 / p)) / mu.maxCoeff();  // eq. (10)
   s.M = (scale * mu).asDiagonal() * frame_(y);
   return s;
 }
@@ -85,12 +85,15 @@ Field make_field(const std::string& spec, const Domain& domain) {
   const std::string name = spec.substr(0, spec.find(':'));
   const Vec3 centre = domain.bounding_box().center();
   auto one = [](const Vec3&) { return 1.0; };
-  auto identity = [](const Vec3&) -> Mat3 { return Mat3::Identity(); };
   auto ones = [](const Vec3&) -> Vec3 { return Vec3::Ones(); };
-  if (spec == "iso") return Field("iso", one, identity, ones);
-  if (spec == "constant")
-    // Cells twice as long along x as along y and z: shape ratio 2.
-    return Field("constant", one, identity, [](const Vec3&) -> Vec3 { return Vec3(1, 2, 2); });
+  // rho = 1 and a constant frame: eq. (10) gives a constant M, precomputed.
+  auto constant_field = [&](const std::string& name, const Vec3& mu) {
+    const Mat3 M = (mu / mu.maxCoeff()).asDiagonal();
+    return Field(name, one, [M](const Vec3&, int) { return M; });
+  };
+  if (spec == "iso") return constant_field("iso", Vec3::Ones());
+  // Cells twice as long along x as along y and z: shape ratio 2.
+  if (spec == "constant") return constant_field("constant", Vec3(1, 2, 2));
   if (name == "radial") {
     const Vec3 c = parse_point(spec, centre);
     return Field("radial", one, [c](const Vec3& y) { return radial_frame(y, c); }, ones);
@@ -109,7 +112,7 @@ Field make_field(const std::string& spec, const Domain& domain) {
                    const Vec3 u = (2 * (y - lo).cwiseQuotient(ext)).array() - 1.0;
                    return levy_density(R * u);
                  },
-                 identity, ones);
+                 [](const Vec3&) -> Mat3 { return Mat3::Identity(); }, ones);
   }
   if (spec == "cylinder") {
     // Test 2: axis z; d = distance to it. mu_1 = 1 along the axis,

@@ -40,6 +40,7 @@ class ConvexCell {
   /// Keeps the part where plane.eval(y) <= 0; the new face carries `tag`.
   ClipResult clip(const Plane& plane, PlaneTag tag);
 
+  void swap(ConvexCell& other);
   bool empty() const { return face_plane_.empty(); }
   int vertex_count() const { return static_cast<int>(vertex_.size()); }
   int face_count() const { return static_cast<int>(face_plane_.size()); }

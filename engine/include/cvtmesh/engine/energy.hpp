@@ -35,8 +35,9 @@ struct CellIntegrals {
 
 class LpEnergy {
  public:
-  /// p: even >= 2. margin: extra polynomial degree of the cubature beyond
-  /// what a constant M needs (p on cells, p+1 on facets).
+  /// p: even >= 2. The rules have degree p + margin (rounded up to odd) on
+  /// cells and on facets: with margin 1, exact for a constant M (the cell
+  /// integrand has degree p, the facet one p + 1) with a degree to spare on cells.
   LpEnergy(const Field& field, int p, int margin = 1);
 
   int p() const { return p_; }

@@ -29,7 +29,7 @@ struct IterationRecord {
 struct SolverOptions {
   int p = 2;                 ///< target power, even >= 2
   int lloyd_iterations = 20; ///< 0 skips Lloyd
-  int max_iterations = 100;  ///< per descent stage
+  int max_iterations = 50;   ///< per descent stage
   /// Stop a stage when the largest seed displacement of a step falls below
   /// tolerance * (volume / N)^(1/3).
   double tolerance = 1e-3;
