@@ -28,6 +28,8 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 find_library(TETGEN_LIBRARY tet REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(kdtree)
+add_subdirectory(merge)
 add_subdirectory(postprocess)
 add_subdirectory(api)
 add_subdirectory(cli)

@@ -23,6 +23,10 @@ struct RunArgs {
   std::uint64_t seed = 1;
   double tolerance = 1e-3;
   bool quiet = false;
+  int depth = 8, leaf_seeds = 1000;
+  std::string preprocess = "seeds";
+  double min_volume = 0.1;
+  bool no_reopt = false;
 };
 
 struct EnergyArgs {
@@ -57,6 +61,11 @@ int run(RunArgs a, const CLI::App& cmd) {
     opt.initial_seeds = read_points(a.seeds_in);
     opt.seeds = static_cast<int>(opt.initial_seeds.size());
   }
+  opt.depth = a.depth;
+  opt.leaf_seeds = a.leaf_seeds;
+  opt.preprocess = a.preprocess;
+  opt.min_volume = a.min_volume;
+  opt.merge.reoptimise = !a.no_reopt;
   opt.solver.p = a.p;
   opt.solver.max_iterations = a.max_iter;
   opt.solver.lloyd_iterations = a.lloyd_iter;
@@ -116,7 +125,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--seeds", ra.seeds, "number of seeds N")->capture_default_str();
   run_cmd->add_option("--p", ra.p, "the power p of the Lp energy, even >= 2")->capture_default_str();
-  run_cmd->add_option("--method", ra.method, "exact")->capture_default_str();
+  run_cmd->add_option("--method", ra.method, "exact | hierarchical")->capture_default_str();
+  run_cmd->add_option("--depth", ra.depth, "hierarchical: kd-tree depth limit")->capture_default_str();
+  run_cmd->add_option("--leaf-seeds", ra.leaf_seeds, "hierarchical: about this many seeds per leaf")
+      ->capture_default_str();
+  run_cmd->add_option("--preprocess", ra.preprocess,
+                      "hierarchical: seeds (fill the bounding box in proportion to rho) | none")
+      ->capture_default_str();
+  run_cmd->add_option("--min-volume", ra.min_volume,
+                      "hierarchical: drop seeds whose clipped cell is below this x |VOI|/N")
+      ->capture_default_str();
+  run_cmd->add_flag("--no-reoptimise", ra.no_reopt, "hierarchical: merge by concatenation only");
   run_cmd->add_option("--threads", ra.threads, "worker threads (0 = all cores)")->capture_default_str();
   run_cmd->add_option("--seed", ra.seed, "random seed of the initial sampling")->capture_default_str();
   run_cmd->add_option("--max-iter", ra.max_iter, "iterations per descent stage")->capture_default_str();

@@ -3,6 +3,7 @@ add_library(cvtmesh_postprocess
   src/build_mesh.cpp
   src/mesh_check.cpp
   src/atomic_file.cpp
-  src/vtu_writer.cpp)
+  src/vtu_writer.cpp
+  src/clip.cpp)
 target_include_directories(cvtmesh_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine)

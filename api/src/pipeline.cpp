@@ -6,7 +6,10 @@
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/kdtree/vegas.hpp"
+#include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
+#include "cvtmesh/postprocess/clip.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
 
 namespace cvtmesh {
@@ -19,10 +22,53 @@ double shape_ratio(const Mat3& covariance) {
   return ev.minCoeff() > 0 ? std::sqrt(ev.maxCoeff() / ev.minCoeff()) : INFINITY;
 }
 
+// IV-D: the hierarchy over the bounding box, then one clip by the VOI.
+std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, const Options& options,
+                                     Report& report) {
+  const Box box = domain.bounding_box();
+  int total = options.seeds;
+  if (options.preprocess == "seeds") {  // IV-D3 (b): fill the box outside the VOI too
+    const double in_box = vegas_integrate(box, [&](const Vec3& y) { return field.density(y); }, 20000,
+                                          options.random_seed).value;
+    total = static_cast<int>(std::floor(options.seeds * in_box / integrate_density(field, domain)));
+    total = std::max(total, options.seeds);
+  }
+  HierarchyOptions h;
+  h.split.max_depth = options.depth;
+  h.split.leaf_seeds = options.leaf_seeds;
+  h.split.seed = options.random_seed;
+  h.solver = options.solver;
+  h.merge = options.merge;
+  h.seed = options.random_seed;
+  const HierarchyResult hr = optimise_hierarchy(box, field, total, h);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Vec3> kept = drop_low_volume_seeds(domain, hr.seeds, options.min_volume, report.removed_seeds);
+  const double post = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.bounding_box_seeds = total;
+  report.leaves = hr.report.leaves;
+  report.merges = hr.report.merges;
+  report.junction_seeds = hr.report.junction_seeds;
+  report.stage_seconds = {{"split", hr.report.split_seconds},
+                          {"leaves", hr.report.leaves_seconds},
+                          {"merges", hr.report.merges_seconds},
+                          {"optimise_wall", hr.report.optimise_wall_seconds},
+                          {"postprocess", post}};
+  return kept;
+}
+
 }  // namespace
 
 void Options::validate() const {
-  if (method != "exact") throw InputError("unknown method '" + method + "' (expected exact)");
+  if (method != "exact" && method != "hierarchical")
+    throw InputError("unknown method '" + method + "' (expected exact or hierarchical)");
+  if (preprocess != "seeds" && preprocess != "none")
+    throw InputError("unknown preprocessing '" + preprocess + "' (expected seeds or none)");
+  if (!(min_volume >= 0) || min_volume >= 1) throw InputError("min volume must be in [0, 1)");
+  SplitOptions split;
+  split.max_depth = depth;
+  split.leaf_seeds = leaf_seeds;
+  split.validate();
+  merge.validate();
   if (seeds < 1) throw InputError("the number of seeds must be at least 1 (got " + std::to_string(seeds) + ")");
   if (seeds > 50000000) throw InputError("the number of seeds " + std::to_string(seeds) + " exceeds 50,000,000");
   if (threads < 0) throw InputError("threads must be >= 0");
@@ -58,13 +104,17 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   const Region region = Region::voi(domain);
 
-  std::vector<Vec3> seeds = options.initial_seeds.empty()
-                                ? sample_seeds(domain, field, options.seeds, options.random_seed)
-                                : options.initial_seeds;
-  SolveResult solved = optimise(std::move(seeds), region, field, options.solver);
-
   Result out;
-  out.seeds = std::move(solved.seeds);
+  SolveResult solved;
+  if (options.method == "exact") {
+    std::vector<Vec3> seeds = options.initial_seeds.empty()
+                                  ? sample_seeds(domain, field, options.seeds, options.random_seed)
+                                  : options.initial_seeds;
+    solved = optimise(std::move(seeds), region, field, options.solver);
+    out.seeds = std::move(solved.seeds);
+  } else {
+    out.seeds = hierarchical_seeds(domain, field, options, out.report);
+  }
   const Evaluation ev = evaluate(region, LpEnergy(field, options.solver.p, options.solver.cubature_margin), out.seeds);
   out.mesh = build_mesh(region, out.seeds);
   const MeshCheck check = check_mesh(out.mesh, domain.volume());
@@ -96,7 +146,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.valid = check.valid;
   r.iterations = solved.iterations;
   r.evaluations = solved.evaluations + 1;
-  r.status = to_string(solved.status);
+  r.status = options.method == "exact" ? to_string(solved.status) : "heuristic";
   std::vector<double> all_grad(out.seeds.size());
   for (std::size_t i = 0; i < out.seeds.size(); ++i) all_grad[i] = ev.gradient[i].norm();
   r.grad_norm = Statistics::of(all_grad);

@@ -29,6 +29,14 @@ std::string report_json(const Report& r) {
   j["status"] = r.status;
   j["grad_norm"] = stats(r.grad_norm);
   j["shape_ratio"] = stats(r.shape_ratio);
+  if (r.method == "hierarchical") {
+    j["leaves"] = r.leaves;
+    j["merges"] = r.merges;
+    j["junction_seeds"] = r.junction_seeds;
+    j["bounding_box_seeds"] = r.bounding_box_seeds;
+    j["removed_seeds"] = r.removed_seeds;
+    for (const auto& [stage, sec] : r.stage_seconds) j["stage_seconds"][stage] = sec;
+  }
   j["history"] = nlohmann::json::array();
   for (const auto& h : r.history)
     j["history"].push_back({{"seconds", h.seconds}, {"energy", h.energy}, {"stage", h.stage}, {"p", h.p}});

@@ -27,12 +27,28 @@ std::uint64_t Neighbours::hash() const {
   return h;
 }
 
+namespace {
+Delaunay triangulate(const std::vector<Vec3>& seeds) {
+  std::vector<std::pair<K::Point_3, int>> pts;
+  pts.reserve(seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    pts.emplace_back(K::Point_3(seeds[i].x(), seeds[i].y(), seeds[i].z()), static_cast<int>(i));
+  return Delaunay(pts.begin(), pts.end());
+}
+}  // namespace
+
+std::vector<std::array<int, 4>> delaunay_tetrahedra(const std::vector<Vec3>& seeds) {
+  const Delaunay dt = triangulate(seeds);
+  std::vector<std::array<int, 4>> tets;
+  if (dt.dimension() < 3) return tets;
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    tets.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+  return tets;
+}
+
 Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds) {
   const int n = static_cast<int>(seeds.size());
-  std::vector<std::pair<K::Point_3, int>> pts;
-  pts.reserve(n);
-  for (int i = 0; i < n; ++i) pts.emplace_back(K::Point_3(seeds[i].x(), seeds[i].y(), seeds[i].z()), i);
-  Delaunay dt(pts.begin(), pts.end());
+  const Delaunay dt = triangulate(seeds);
 
   std::vector<std::pair<int, int>> edges;
   edges.reserve(2 * 8 * static_cast<std::size_t>(n));

@@ -62,8 +62,7 @@ double gradient_norm(const Vector& g) { return g.norm(); }
 // Strong Wolfe line search. phi(alpha) evaluates at x + alpha d and returns the
 // evaluation; the accepted one is returned in `accepted`.
 struct LineSearch {
-  const Region& region;
-  const LpEnergy& energy;
+  const Objective& objective;
   const Vector& x;
   const Vector& d;
   double f0, df0;
@@ -78,7 +77,7 @@ struct LineSearch {
     ++evaluations;
     Point pt;
     pt.alpha = alpha;
-    pt.ev = evaluate(region, energy, unflatten(x + alpha * d));
+    pt.ev = objective(unflatten(x + alpha * d));
     pt.f = pt.ev.energy;
     pt.df = flatten(pt.ev.gradient).dot(d);
     return pt;
@@ -147,12 +146,15 @@ struct LineSearch {
 
 }  // namespace
 
-StageResult descend(std::vector<Vec3>& seeds, const Region& region, const LpEnergy& energy,
-                    const SolverOptions& options, double step_tolerance,
-                    const std::function<void(const IterationRecord&)>& record) {
+Objective full_objective(const Region& region, const LpEnergy& energy) {
+  return [&region, &energy](const std::vector<Vec3>& seeds) { return evaluate(region, energy, seeds); };
+}
+
+StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, int p, const SolverOptions& options,
+                    double step_tolerance, const std::function<void(const IterationRecord&)>& record) {
   StageResult result;
   Vector x = flatten(seeds);
-  Evaluation ev = evaluate(region, energy, seeds);
+  Evaluation ev = objective(seeds);
   ++result.evaluations;
   Vector g = flatten(ev.gradient);
   std::vector<Mat3> h0 = inverse_blocks(ev);
@@ -183,7 +185,7 @@ StageResult descend(std::vector<Vec3>& seeds, const Region& region, const LpEner
       d = -apply_blocks(h0, g);
       df0 = g.dot(d);
     }
-    LineSearch ls{region, energy, x, d, ev.energy, df0};
+    LineSearch ls{objective, x, d, ev.energy, df0};
     LineSearch::Point accepted;
     const bool ok = ls.run(accepted);
     result.evaluations += ls.evaluations;
@@ -209,7 +211,7 @@ StageResult descend(std::vector<Vec3>& seeds, const Region& region, const LpEner
     }
     ++result.iterations;
     const double disp = max_block_norm(step);
-    record({"descent", energy.p(), it, 0, ev.energy, gradient_norm(g), disp});
+    record({"descent", p, it, 0, ev.energy, gradient_norm(g), disp});
     if (disp < step_tolerance) {
       result.status = Termination::Converged;
       break;

@@ -27,9 +27,10 @@ LpEnergy::LpEnergy(const Field& field, int p, int margin)
   if (p < 2 || p % 2) throw std::invalid_argument("the power p must be even and >= 2");
 }
 
-CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds,
-                                  const std::vector<ConvexCell>& pieces) const {
+CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
+                                  std::vector<FacetTerm>* facets) const {
   CellIntegrals out;
+  if (facets) facets->clear();
   const Vec3& xi = seeds[i];
   const int p = p_;
   Vec3 first_moment = Vec3::Zero();
@@ -73,18 +74,27 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds,
       if (tag.kind() != PlaneKind::Bisector) continue;
       const Vec3& xk = seeds[tag.id()];
       const double inv_dist = 1.0 / (xk - xi).norm();
+      Vec3 own = Vec3::Zero(), other = Vec3::Zero();
       for (int k = 1; k + 1 < n; ++k) {
         const Vec3& b = piece.vertex(loop[k]);
         const Vec3& d = piece.vertex(loop[k + 1]);
         const double area = 0.5 * (b - a).cross(d - a).norm();
         if (area == 0) continue;
-        for (std::size_t q = 0; q < facet_rule_.weight.size(); ++q) {
-          const auto& l = facet_rule_.barycentric[q];
+        for (std::size_t pt = 0; pt < facet_rule_.weight.size(); ++pt) {
+          const auto& l = facet_rule_.barycentric[pt];
           const Vec3 z = l[0] * a + l[1] * b + l[2] * d;
           const Mat3 M = field_.sample(z, p).M;
-          const double jump = lp_power(M * (z - xi), p) - lp_power(M * (z - xk), p);
-          out.gradient += (area * facet_rule_.weight[q] * jump * inv_dist) * (z - xi);
+          const Vec3 v = (area * facet_rule_.weight[pt] * inv_dist) * (z - xi);
+          own += lp_power(M * (z - xi), p) * v;
+          other += lp_power(M * (z - xk), p) * v;
         }
+      }
+      out.gradient += own - other;
+      if (facets) {
+        const int nb = static_cast<int>(tag.id());
+        auto it = std::find_if(facets->begin(), facets->end(), [nb](const FacetTerm& t) { return t.neighbour == nb; });
+        if (it == facets->end()) facets->push_back({nb, own, other});
+        else it->own += own, it->other += other;
       }
     }
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cvtmesh/engine/cubature.hpp"
 #include "cvtmesh/engine/error.hpp"
 
 namespace cvtmesh {
@@ -141,6 +142,21 @@ Field make_field(const std::string& spec, const Domain& domain) {
   }
   throw InputError("unknown field '" + spec +
                    "' (expected iso, constant, radial[:cx,cy,cz], levy, cylinder, periodic)");
+}
+
+double integrate_density(const Field& field, const Domain& domain) {
+  const SimplexRule rule = grundmann_moeller(3, 3);
+  double total = 0;
+  for (std::size_t t = 0; t < domain.tets().size(); ++t) {
+    const auto c = domain.tet_corners(static_cast<int>(t));
+    double sum = 0;
+    for (std::size_t q = 0; q < rule.weight.size(); ++q) {
+      const auto& l = rule.barycentric[q];
+      sum += rule.weight[q] * field.density(l[0] * c[0] + l[1] * c[1] + l[2] * c[2] + l[3] * c[3]);
+    }
+    total += sum * tet_volume(c[0], c[1], c[2], c[3]);
+  }
+  return total;
 }
 
 void validate_field(const Field& field, const Domain& domain, int p) {

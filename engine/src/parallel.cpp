@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 namespace cvtmesh {
@@ -12,6 +13,10 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& body, s
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
                     });
+}
+
+void parallel_invoke(const std::function<void()>& a, const std::function<void()>& b) {
+  tbb::parallel_invoke(a, b);
 }
 
 struct ThreadLimit::Impl {

@@ -16,18 +16,28 @@
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/solver.hpp"
+#include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
 #include "cvtmesh/postprocess/vtu_writer.hpp"
 
 namespace cvtmesh {
 
 struct Options {
-  std::string method = "exact";   ///< "exact": the restricted diagram at every step
+  /// "exact": the restricted diagram in the VOI at every step;
+  /// "hierarchical": kd-tree leaves and merges over the bounding box, one final clip.
+  std::string method = "exact";
   int seeds = 1000;               ///< number of seeds N
   int threads = 0;                ///< 0 = all cores
   std::uint64_t random_seed = 1;  ///< fixed default: the same input gives the same mesh
   std::vector<Vec3> initial_seeds;  ///< optional: used instead of sampling
   SolverOptions solver;           ///< p, iterations, tolerance, descent
+  // Hierarchical method only:
+  int depth = 8;                  ///< kd-tree depth limit
+  int leaf_seeds = 1000;          ///< about this many seeds per leaf
+  /// "seeds": floor(N int_B rho / int_VOI rho) seeds fill the bounding box B; "none": N seeds.
+  std::string preprocess = "seeds";
+  double min_volume = 0.1;        ///< drop seeds whose clipped cell is below this x |VOI| / N
+  MergeOptions merge;             ///< junction re-optimisation
   /// Throws InputError naming the first invalid option.
   void validate() const;
 };
@@ -50,6 +60,9 @@ struct Report {
   std::string status;  ///< converged, max_iterations, line_search_failed
   Statistics grad_norm, shape_ratio;
   std::vector<IterationRecord> history;
+  // Hierarchical method only:
+  int leaves = 0, merges = 0, junction_seeds = 0, removed_seeds = 0, bounding_box_seeds = 0;
+  std::vector<std::pair<std::string, double>> stage_seconds;  ///< split, leaves, merges, postprocess
 };
 
 struct Result {

@@ -2,6 +2,7 @@
 // predicates decide the topology). The only translation unit that includes
 // CGAL's triangulation headers is delaunay.cpp.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -23,5 +24,8 @@ struct Neighbours {
 
 /// seeds: N points. Returns the Delaunay neighbours of each seed.
 Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds);
+
+/// seeds: N points. Returns the finite Delaunay tetrahedra (seed indices).
+std::vector<std::array<int, 4>> delaunay_tetrahedra(const std::vector<Vec3>& seeds);
 
 }  // namespace cvtmesh

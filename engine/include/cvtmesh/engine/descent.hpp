@@ -21,10 +21,17 @@ struct StageResult {
   int evaluations = 0;
 };
 
-/// Minimises energy over seeds (updated in place). step_tolerance is absolute.
-StageResult descend(std::vector<Vec3>& seeds, const Region& region, const LpEnergy& energy,
-                    const SolverOptions& options, double step_tolerance,
-                    const std::function<void(const IterationRecord&)>& record);
+/// What a descent minimises: the energy, its gradient and the eq. (6) blocks
+/// (in Evaluation::cell[i].hessian) of the moving points.
+using Objective = std::function<Evaluation(const std::vector<Vec3>&)>;
+
+/// Minimises objective over x (updated in place); p labels the records.
+/// step_tolerance is absolute.
+StageResult descend(std::vector<Vec3>& x, const Objective& objective, int p, const SolverOptions& options,
+                    double step_tolerance, const std::function<void(const IterationRecord&)>& record);
+
+/// The exact method's objective: f_CVT over the whole restricted diagram.
+Objective full_objective(const Region& region, const LpEnergy& energy);
 
 /// Lloyd iterations on the density (p = 2, M = sqrt(rho) I): seeds move to
 /// their cells' centroids of mass.

@@ -33,6 +33,16 @@ struct CellIntegrals {
   Mat3 covariance = Mat3::Zero(); ///< int (y-c)(y-c)^T / volume (shape ratio)
 };
 
+/// The two halves of a bisector facet's term in Proposition 1, seen from
+/// seed i: own = int f_i(z) (z - x_i)/|x_k - x_i|, other = the same with f_k.
+/// dE_i/dx_i gets +own, dE_k/dx_i gets -other (the restricted energy of
+/// eq. (9) weighs them by different penalties, eqs. 27-29).
+struct FacetTerm {
+  int neighbour = -1;
+  Vec3 own = Vec3::Zero();
+  Vec3 other = Vec3::Zero();
+};
+
 class LpEnergy {
  public:
   /// p: even >= 2. The rules have degree p + margin (rounded up to odd) on
@@ -44,8 +54,9 @@ class LpEnergy {
   const Field& field() const { return field_; }
 
   /// seeds: all N seeds; pieces: seed i's restricted cell.
-  CellIntegrals integrate(int i, const std::vector<Vec3>& seeds,
-                          const std::vector<ConvexCell>& pieces) const;
+  /// facets: if given, receives one FacetTerm per bisector neighbour.
+  CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
+                          std::vector<FacetTerm>* facets = nullptr) const;
 
  private:
   const Field& field_;

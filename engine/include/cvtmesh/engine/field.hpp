@@ -50,6 +50,9 @@ class Field {
 /// periodic. `domain` supplies the default centre (its bounding-box centre).
 Field make_field(const std::string& spec, const Domain& domain);
 
+/// int_VOI rho, by a degree-3 rule on each tetrahedron.
+double integrate_density(const Field& field, const Domain& domain);
+
 /// Throws InputError when rho <= 0 or M is non-finite or singular at any of
 /// the domain's points and tetrahedron centroids.
 void validate_field(const Field& field, const Domain& domain, int p);

@@ -12,6 +12,9 @@ namespace cvtmesh {
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& body,
                   std::size_t grain = 16);
 
+/// Runs a() and b(), possibly concurrently, and returns when both are done.
+void parallel_invoke(const std::function<void()>& a, const std::function<void()>& b);
+
 /// Limits the worker threads for its lifetime (0 = all cores).
 class ThreadLimit {
  public:

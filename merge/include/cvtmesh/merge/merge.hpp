@@ -1,0 +1,31 @@
+// A merge of two sibling nodes (IV-D2): concatenate their seeds, then
+// re-optimise the junction seeds alone on the restricted energy (eq. 9).
+#pragma once
+#include <vector>
+
+#include "cvtmesh/engine/field.hpp"
+#include "cvtmesh/engine/solver.hpp"
+
+namespace cvtmesh {
+
+struct MergeOptions {
+  bool reoptimise = true;  ///< false: concatenation only (the "before" of Tables I-II)
+  double kappa = 100;      ///< penalty stiffness outside the constraint balls
+  int max_iterations = 30;
+  void validate() const;   ///< throws InputError
+};
+
+struct MergeReport {
+  int junction_seeds = 0;
+  int ring_seeds = 0;          ///< |V1| + |V2|
+  double energy_before = 0;    ///< f_restrict at the concatenated seeds
+  double energy_after = 0;
+  int iterations = 0, evaluations = 0;
+};
+
+/// seeds: both children's seeds, concatenated; updated in place. solver gives
+/// p, the cubature margin and the stopping tolerance.
+MergeReport merge_children(const Box& parent, int axis, double cut, const Field& field, std::vector<Vec3>& seeds,
+                           const SolverOptions& solver, const MergeOptions& options);
+
+}  // namespace cvtmesh
