@@ -31,3 +31,8 @@ add_dependencies(test_cli cvtmesh)
 
 add_test(NAME example_embed COMMAND cvtmesh-example-embed 300 ${CMAKE_CURRENT_BINARY_DIR}/example_torus.vtu)
 set_tests_properties(example_embed PROPERTIES TIMEOUT 300)
+
+set(CVTMESH_TEST_LIBS cvtmesh_kdtree)
+cvtmesh_test(test_kdtree kdtree/test_kdtree.cpp)
+set(CVTMESH_TEST_LIBS cvtmesh_api)
+cvtmesh_test(test_merge merge/test_merge.cpp)

@@ -70,7 +70,6 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
     if (nd.depth >= options.max_depth || nd.seeds <= 1.5 * options.leaf_seeds || nd.seeds < 2) continue;
     struct Cut {
       double t, ratio;
-      Estimate left;
     } cut[3];
     const std::uint64_t seed = options.seed + 7919 * (n + 1);
     parallel_for(3, [&](std::size_t axis) {
@@ -79,8 +78,7 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
       auto delta = [&](double t) { return std::abs(nd.weight.value - 2 * left(t).value); };  // eq. (7)
       const double lo = nd.box.lo[a], hi = nd.box.hi[a];
       const double t = golden_section(delta, lo, hi, options.relative_tolerance * (hi - lo));
-      cut[axis] = {t, std::max(box_shape_ratio(half(nd.box, a, t, 0)), box_shape_ratio(half(nd.box, a, t, 1))),
-                   left(t)};
+      cut[axis] = {t, std::max(box_shape_ratio(half(nd.box, a, t, 0)), box_shape_ratio(half(nd.box, a, t, 1)))};
     }, 1);
     int best = 0;
     for (int a = 1; a < 3; ++a)
@@ -90,14 +88,15 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
       ch.box = half(nd.box, best, cut[best].t, side);
       ch.depth = nd.depth + 1;
       ch.parent = static_cast<int>(n);
-      ch.weight = side == 0 ? cut[best].left : Estimate{nd.weight.value - cut[best].left.value, cut[best].left.error};
+      // Each child's weight gets its own estimate, so that its error bar is its own.
+      ch.weight = vegas_integrate(ch.box, rho, options.vegas_calls, seed + 1 + side);
       tree.node[n].child[side] = static_cast<int>(tree.node.size());
       tree.node.push_back(ch);
     }
     // eq. (8): seeds in proportion to the weights.
     KdNode& c0 = tree.node[tree.node[n].child[0]];
     KdNode& c1 = tree.node[tree.node[n].child[1]];
-    c0.seeds = static_cast<int>(std::lround(nd.seeds * c0.weight.value / nd.weight.value));
+    c0.seeds = static_cast<int>(std::lround(nd.seeds * c0.weight.value / (c0.weight.value + c1.weight.value)));
     c0.seeds = std::min(std::max(c0.seeds, 1), nd.seeds - 1);
     c1.seeds = nd.seeds - c0.seeds;
     tree.node[n].axis = best;

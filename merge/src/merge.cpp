@@ -1,5 +1,6 @@
 #include "cvtmesh/merge/merge.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cvtmesh/engine/descent.hpp"
@@ -36,7 +37,21 @@ MergeReport merge_children(const Box& parent, int axis, double cut, const Field&
   report.iterations = r.iterations;
   report.evaluations = r.evaluations + 1;
   report.energy_after = last;
-  for (std::size_t m = 0; m < junction.moving.size(); ++m) seeds[junction.moving[m]] = x[m];
+  // The penalty is soft: a seed that ended outside its ball is brought back
+  // onto it, so that the Delaunay tetrahedra without a junction seed, and
+  // with them every cell beyond V1, stay exactly as they were.
+  for (std::size_t m = 0; m < junction.moving.size(); ++m) {
+    const Vec3& x0 = seeds[junction.moving[m]];
+    const Vec3 d = x[m] - x0;
+    const double r = junction.ball_radius[m] * (1 - 1e-9);
+    seeds[junction.moving[m]] = d.norm() > r ? Vec3(x0 + d * (r / d.norm())) : x[m];
+  }
+  if (!std::equal(x.begin(), x.end(), junction.moving.begin(),
+                  [&](const Vec3& xm, int i) { return xm == seeds[i]; })) {
+    std::vector<Vec3> projected;
+    for (int i : junction.moving) projected.push_back(seeds[i]);
+    report.energy_after = restricted(projected).energy;
+  }
   return report;
 }
 

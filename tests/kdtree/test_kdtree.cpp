@@ -1,0 +1,95 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/kdtree/kdtree.hpp"
+
+using namespace cvtmesh;
+
+namespace {
+// rho = exp(x + 2y) z-independent: int over [lo, hi] in closed form.
+double exact_weight(const Box& b) {
+  return (std::exp(b.hi.x()) - std::exp(b.lo.x())) * (std::exp(2 * b.hi.y()) - std::exp(2 * b.lo.y())) / 2 *
+         (b.hi.z() - b.lo.z());
+}
+Field exponential_field() {
+  return Field("exp", [](const Vec3& y) { return std::exp(y.x() + 2 * y.y()); },
+               [](const Vec3&) -> Mat3 { return Mat3::Identity(); }, [](const Vec3&) -> Vec3 { return Vec3::Ones(); });
+}
+}  // namespace
+
+TEST_CASE("VEGAS integrates an analytic density within its error estimate") {
+  const Field f = exponential_field();
+  Box b;
+  b.lo = Vec3(-0.5, 0, 0);
+  b.hi = Vec3(1, 1, 2);
+  const Estimate e = vegas_integrate(b, [&](const Vec3& y) { return f.density(y); }, 5000, 3);
+  CHECK(e.error > 0);
+  CHECK(e.error < 1e-2 * e.value);
+  CHECK(std::abs(e.value - exact_weight(b)) <= 4 * e.error);
+  // Fixed seed: the same box gives the same estimate.
+  CHECK(vegas_integrate(b, [&](const Vec3& y) { return f.density(y); }, 5000, 3).value == e.value);
+}
+
+TEST_CASE("the kd-tree covers the box exactly with leaves of equal weight") {
+  const Field f = exponential_field();
+  Box b;
+  b.hi = Vec3(2, 1, 1);
+  SplitOptions opt;
+  opt.max_depth = 3;
+  opt.leaf_seeds = 100;
+  const KdTree tree = split(b, f, 1600, opt);
+  const auto leaves = tree.leaves();
+  REQUIRE(leaves.size() == 8);
+  double volume = 0;
+  int seeds = 0;
+  const double target = exact_weight(b) / 8;
+  for (int l : leaves) {
+    const KdNode& n = tree.node[l];
+    volume += n.box.volume();
+    seeds += n.seeds;
+    // The leaf's estimated weight agrees with the exact integral over its box
+    // within the integrator's error (4 sigma, plus the golden section's 1e-3).
+    CHECK(std::abs(n.weight.value - exact_weight(n.box)) <= 4 * n.weight.error + 1e-3 * target);
+    CHECK(exact_weight(n.box) == Approx(target).epsilon(0.02));
+  }
+  CHECK(volume == Approx(b.volume()).epsilon(1e-12));
+  CHECK(seeds == 1600);
+  // Children partition their parent: same box but along the cut.
+  for (const KdNode& n : tree.node) {
+    if (n.leaf()) continue;
+    const Box &a = tree.node[n.child[0]].box, &c = tree.node[n.child[1]].box;
+    CHECK(a.lo == n.box.lo);
+    CHECK(c.hi == n.box.hi);
+    CHECK(a.hi[n.axis] == n.cut);
+    CHECK(c.lo[n.axis] == n.cut);
+    CHECK(a.volume() + c.volume() == Approx(n.box.volume()).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("cuts keep the leaves cube-like and stop at the leaf size") {
+  const Domain d = make_cube_grid(1);
+  const Field iso = make_field("iso", d);
+  Box b;
+  b.hi = Vec3(4, 1, 1);
+  SplitOptions opt;
+  opt.leaf_seeds = 1000;
+  const KdTree tree = split(b, iso, 4000, opt);
+  // 4000 > 1.5 x 1000: split twice along x, into four unit cubes of 1000 seeds.
+  const auto leaves = tree.leaves();
+  REQUIRE(leaves.size() == 4);
+  for (int l : leaves) {
+    CHECK(box_shape_ratio(tree.node[l].box) == Approx(1.0).epsilon(0.01));
+    CHECK(tree.node[l].seeds == Approx(1000).margin(10));
+  }
+  CHECK(tree.node[0].axis == 0);
+}
+
+TEST_CASE("invalid split options are rejected") {
+  SplitOptions opt;
+  opt.max_depth = -1;
+  CHECK_THROWS(opt.validate());
+  opt.max_depth = 3;
+  opt.leaf_seeds = 0;
+  CHECK_THROWS(opt.validate());
+}

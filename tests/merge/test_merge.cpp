@@ -1,0 +1,164 @@
+#include <catch2/catch.hpp>
+#include <random>
+#include <set>
+
+#include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/rvd.hpp"
+#include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/merge/junction.hpp"
+#include "cvtmesh/merge/merge.hpp"
+#include "cvtmesh/merge/restricted_energy.hpp"
+
+using namespace cvtmesh;
+
+namespace {
+
+Field linear_field() {
+  return Field(
+      "linear", [](const Vec3&) { return 1.0; },
+      [](const Vec3& y, int) -> Mat3 {
+        Mat3 M;
+        M << 1 + 0.2 * y.x(), 0.05 * y.y(), 0.1, 0.03 * y.z(), 0.8 + 0.1 * y.y(), 0.02 * y.x(), 0.0, 0.04 * y.z(),
+            1.2 - 0.1 * y.z();
+        return M;
+      });
+}
+
+std::vector<Vec3> random_seeds(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.02, 0.98);
+  std::vector<Vec3> s(n);
+  for (auto& x : s) x = Vec3(u(rng), u(rng), u(rng));
+  return s;
+}
+
+std::vector<double> cell_volumes(const Box& box, const std::vector<Vec3>& seeds) {
+  const RestrictedDiagram rvd(Region::of_box(box), seeds);
+  std::vector<double> v(seeds.size());
+  std::vector<ConvexCell> pieces;
+  for (int i = 0; i < rvd.size(); ++i) {
+    rvd.cell(i, pieces);
+    v[i] = pieces.empty() ? 0.0 : pieces[0].volume();
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("junction seeds are those whose cells touch the cutting plane") {
+  const Box box;
+  const auto seeds = random_seeds(300, 5);
+  const Junction j = find_junction(box, seeds, 0, 0.5);
+  REQUIRE(!j.moving.empty());
+  const double h = std::cbrt(1.0 / 300);
+  for (int i : j.moving) CHECK(std::abs(seeds[i].x() - 0.5) < 3 * h);
+  std::set<int> all(j.moving.begin(), j.moving.end());
+  for (int i : j.ring1) CHECK(all.insert(i).second);
+  for (int i : j.ring2) CHECK(all.insert(i).second);
+  for (double r : j.ball_radius) CHECK(r >= 0);
+}
+
+TEST_CASE("the gradient of the restricted energy (eqs. 27-29) matches central differences") {
+  const Box box;
+  const auto seeds = random_seeds(150, 7);
+  const Junction j = find_junction(box, seeds, 1, 0.5);
+  const Field field = linear_field();
+  for (int p : {2, 4}) {
+    const LpEnergy energy(field, p, p);
+    const double h = std::cbrt(1.0 / 150);
+    const RestrictedEnergy f(box, energy, seeds, j, 50.0, h);
+    std::vector<Vec3> x = f.initial();
+    // Push a few junction seeds out of their balls so that the penalties act.
+    for (std::size_t m = 0; m < x.size(); m += 4) x[m] += Vec3(0.3, -0.2, 0.25) * (j.ball_radius[m] + 0.05 * h);
+    const Evaluation ev = f(x);
+    double scale = 0;
+    for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
+    const double step = 1e-6;
+    for (std::size_t m = 0; m < x.size(); m += 3)
+      for (int c = 0; c < 3; ++c) {
+        std::vector<Vec3> xp = x, xm = x;
+        xp[m][c] += step;
+        xm[m][c] -= step;
+        const double fd = (f(xp).energy - f(xm).energy) / (2 * step);
+        INFO("p = " << p << ", junction seed " << m << ", coordinate " << c);
+        CHECK(std::abs(fd - ev.gradient[m][c]) <= 1e-5 * scale);
+      }
+  }
+}
+
+TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 unchanged") {
+  const Box box;
+  const Domain cube = make_cube_grid(1);
+  const Field field = make_field("constant", cube);
+  // Two children optimised apart, then concatenated.
+  Box left = box, right = box;
+  left.hi.x() = 0.5;
+  right.lo.x() = 0.5;
+  SolverOptions solver;
+  solver.p = 4;
+  solver.max_iterations = 10;
+  std::vector<Vec3> seeds = optimise(sample_seeds(left, field, 120, 1), Region::of_box(left), field, solver).seeds;
+  const auto r = optimise(sample_seeds(right, field, 120, 2), Region::of_box(right), field, solver).seeds;
+  seeds.insert(seeds.end(), r.begin(), r.end());
+  const Junction j = find_junction(box, seeds, 0, 0.5);
+  const std::vector<double> before = cell_volumes(box, seeds);
+  std::vector<Vec3> merged = seeds;
+  const MergeReport rep = merge_children(box, 0, 0.5, field, merged, solver, MergeOptions{});
+  CHECK(rep.junction_seeds == static_cast<int>(j.moving.size()));
+  CHECK(rep.energy_after < rep.energy_before);
+  const std::vector<double> after = cell_volumes(box, merged);
+  std::set<int> near(j.moving.begin(), j.moving.end());
+  near.insert(j.ring1.begin(), j.ring1.end());
+  int moved = 0;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    if (near.count(static_cast<int>(i))) {
+      moved += merged[i] != seeds[i];
+      continue;
+    }
+    CHECK(merged[i] == seeds[i]);
+    CHECK(after[i] == Approx(before[i]).epsilon(1e-12));
+  }
+  CHECK(moved > 0);
+}
+
+TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
+  const Domain box = load_domain("box");
+  const Field field = make_field("levy", box);
+  Options opt;
+  opt.method = "hierarchical";
+  opt.seeds = 400;
+  opt.leaf_seeds = 100;
+  opt.depth = 2;
+  opt.solver.p = 4;
+  opt.solver.max_iterations = 8;
+  opt.solver.lloyd_iterations = 5;
+  opt.merge.max_iterations = 8;
+  opt.threads = 1;
+  const Result one = mesh(box, field, opt);
+  opt.threads = 2;
+  const Result two = mesh(box, field, opt);
+  CHECK(one.report.valid);
+  CHECK(one.report.leaves == 4);
+  CHECK(one.report.merges == 3);
+  REQUIRE(one.seeds.size() == two.seeds.size());
+  for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
+  CHECK(one.mesh.face_points == two.mesh.face_points);
+}
+
+TEST_CASE("a hierarchical mesh of the torus tiles it after the clip") {
+  const Domain torus = load_domain("torus");
+  Options opt;
+  opt.method = "hierarchical";
+  opt.seeds = 500;
+  opt.leaf_seeds = 150;
+  opt.depth = 3;
+  opt.solver.p = 4;
+  opt.solver.max_iterations = 8;
+  opt.merge.max_iterations = 8;
+  const Result r = mesh(torus, make_field("radial", torus), opt);
+  CHECK(r.report.valid);
+  CHECK(r.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
+  CHECK(r.report.bounding_box_seeds > 500);  // pre-processing filled the box
+  CHECK(r.report.cells >= 400);
+}
