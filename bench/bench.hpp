@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace cvtmesh::bench {
@@ -12,6 +13,9 @@ struct Args {
   int p = 0;        ///< 0: the benchmark's default
   int threads = 0;  ///< 0: the benchmark's default
   int repeats = 5;
+  std::string case_name;           ///< depths: a --case preset (default BD)
+  std::vector<int> depths = {1, 4, 8};
+  bool thread_scaling = true;
 };
 
 template <class F>
@@ -27,5 +31,7 @@ inline double median(std::vector<double> v) {
 }
 
 nlohmann::json core(const Args& args);
+nlohmann::json flatbox(const Args& args);
+nlohmann::json depths(const Args& args);
 
 }  // namespace cvtmesh::bench

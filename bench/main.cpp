@@ -9,7 +9,12 @@ int main(int argc, char** argv) {
   cvtmesh::bench::Args args;
   app.require_subcommand(1);
   CLI::App* core = app.add_subcommand("core", "exact method on test5-constant: evaluation and solve times");
-  for (CLI::App* sub : {core}) {
+  CLI::App* flat = app.add_subcommand("flatbox", "Fig. 5 / Tables I-II: one cut in a flat box, before/after/exact");
+  CLI::App* depths = app.add_subcommand("depths", "exact vs hierarchical at depths 1/4/8 on a case, ratios in one run");
+  depths->add_option("--case", args.case_name, "a cvtmesh --case preset (default BD)");
+  depths->add_option("--depths", args.depths, "depths to compare")->capture_default_str();
+  depths->add_flag("!--no-thread-scaling", args.thread_scaling, "skip the 1-thread run");
+  for (CLI::App* sub : {core, flat, depths}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the benchmark's)");
     sub->add_option("--p", args.p, "the power p (default: the benchmark's)");
     sub->add_option("--threads", args.threads, "threads (default: the benchmark's)");
@@ -20,6 +25,14 @@ int main(int argc, char** argv) {
     std::cerr << "cvtmesh-bench: error: --repeats must be >= 1\n";
     return 2;
   }
-  std::cout << cvtmesh::bench::core(args).dump(2) << std::endl;
+  try {
+    const nlohmann::json out = *core ? cvtmesh::bench::core(args)
+                               : *flat ? cvtmesh::bench::flatbox(args)
+                                       : cvtmesh::bench::depths(args);
+    std::cout << out.dump(2) << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << "cvtmesh-bench: error: " << e.what() << "\n";
+    return 2;
+  }
   return 0;
 }
