@@ -130,10 +130,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--leaf-seeds", ra.leaf_seeds, "hierarchical: about this many seeds per leaf")
       ->capture_default_str();
   run_cmd->add_option("--preprocess", ra.preprocess,
-                      "hierarchical: seeds (fill the bounding box in proportion to rho) | none")
+                      "hierarchical: seeds (fill the bounding box in proportion to rho) | density (rho falls off "
+                      "outside the VOI) | none")
       ->capture_default_str();
   run_cmd->add_option("--min-volume", ra.min_volume,
-                      "hierarchical: drop seeds whose clipped cell is below this x |VOI|/N")
+                      "hierarchical: drop seeds whose cell keeps less than this fraction of its volume "
+                      "when clipped by the VOI")
       ->capture_default_str();
   run_cmd->add_flag("--no-reoptimise", ra.no_reopt, "hierarchical: merge by concatenation only");
   run_cmd->add_option("--threads", ra.threads, "worker threads (0 = all cores)")->capture_default_str();

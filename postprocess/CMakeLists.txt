@@ -4,6 +4,6 @@ add_library(cvtmesh_postprocess
   src/mesh_check.cpp
   src/atomic_file.cpp
   src/vtu_writer.cpp
-  src/clip.cpp)
+  src/conformity.cpp)
 target_include_directories(cvtmesh_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine)
+target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine PRIVATE CGAL::CGAL)

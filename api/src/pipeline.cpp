@@ -9,7 +9,7 @@
 #include "cvtmesh/kdtree/vegas.hpp"
 #include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
-#include "cvtmesh/postprocess/clip.hpp"
+#include "cvtmesh/postprocess/conformity.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
 
 namespace cvtmesh {
@@ -33,6 +33,9 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
     total = static_cast<int>(std::floor(options.seeds * in_box / integrate_density(field, domain)));
     total = std::max(total, options.seeds);
   }
+  // IV-D3 (a): a density that falls off away from the VOI keeps seeds near it.
+  const double spacing = std::cbrt(box.volume() / options.seeds);
+  const Field falloff = options.preprocess == "density" ? density_falloff(field, domain, 2 * spacing) : field;
   HierarchyOptions h;
   h.split.max_depth = options.depth;
   h.split.leaf_seeds = options.leaf_seeds;
@@ -40,9 +43,9 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   h.solver = options.solver;
   h.merge = options.merge;
   h.seed = options.random_seed;
-  const HierarchyResult hr = optimise_hierarchy(box, field, total, h);
+  const HierarchyResult hr = optimise_hierarchy(box, falloff, total, h);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Vec3> kept = drop_low_volume_seeds(domain, hr.seeds, options.min_volume, report.removed_seeds);
+  std::vector<Vec3> kept = drop_low_volume_seeds(domain, box, hr.seeds, options.min_volume, report.removed_seeds);
   const double post = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.bounding_box_seeds = total;
   report.leaves = hr.report.leaves;
@@ -61,8 +64,8 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
 void Options::validate() const {
   if (method != "exact" && method != "hierarchical")
     throw InputError("unknown method '" + method + "' (expected exact or hierarchical)");
-  if (preprocess != "seeds" && preprocess != "none")
-    throw InputError("unknown preprocessing '" + preprocess + "' (expected seeds or none)");
+  if (preprocess != "seeds" && preprocess != "density" && preprocess != "none")
+    throw InputError("unknown preprocessing '" + preprocess + "' (expected seeds, density or none)");
   if (!(min_volume >= 0) || min_volume >= 1) throw InputError("min volume must be in [0, 1)");
   SplitOptions split;
   split.max_depth = depth;

@@ -9,6 +9,7 @@
 #include "cvtmesh/merge/junction.hpp"
 #include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/merge/restricted_energy.hpp"
+#include "cvtmesh/postprocess/conformity.hpp"
 
 using namespace cvtmesh;
 
@@ -161,4 +162,38 @@ TEST_CASE("a hierarchical mesh of the torus tiles it after the clip") {
   CHECK(r.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
   CHECK(r.report.bounding_box_seeds > 500);  // pre-processing filled the box
   CHECK(r.report.cells >= 400);
+}
+
+TEST_CASE("the density fall-off is 1 in the VOI and decays outside it") {
+  const Domain torus = load_domain("torus");
+  const Field iso = make_field("iso", torus);
+  const Field f = density_falloff(iso, torus, 0.1);
+  CHECK(f.density(Vec3(1, 0, 0)) == Approx(1.0).epsilon(0.02));       // on the core circle
+  CHECK(f.density(Vec3(0, 0, 0)) < 1e-2);                             // in the hole, 0.6 from the surface
+  // 0.06 and 0.4 outside the tube (inside the bounding box, where the table lives).
+  const double near = f.density(Vec3(1.3, 0, 0.35)), far = f.density(Vec3(0.2, 0, 0));
+  CHECK(near < 1.0);
+  CHECK(near > far);
+  CHECK(far > 0);
+  // M follows rho^(1/p) (eq. 10).
+  CHECK(f.sample(Vec3(0, 0, 0), 2).M(0, 0) == Approx(std::sqrt(f.density(Vec3(0, 0, 0)))).epsilon(1e-9));
+}
+
+TEST_CASE("hierarchical meshes with each pre-processing tile the torus") {
+  const Domain torus = load_domain("torus");
+  for (const char* pre : {"density", "none"}) {
+    Options opt;
+    opt.method = "hierarchical";
+    opt.preprocess = pre;
+    opt.seeds = 400;
+    opt.leaf_seeds = 150;
+    opt.depth = 2;
+    opt.solver.p = 2;
+    opt.solver.max_iterations = 5;
+    opt.merge.max_iterations = 5;
+    const Result r = mesh(torus, make_field("iso", torus), opt);
+    INFO(pre);
+    CHECK(r.report.valid);
+    CHECK(r.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
+  }
 }

@@ -34,9 +34,10 @@ struct Options {
   // Hierarchical method only:
   int depth = 8;                  ///< kd-tree depth limit
   int leaf_seeds = 1000;          ///< about this many seeds per leaf
-  /// "seeds": floor(N int_B rho / int_VOI rho) seeds fill the bounding box B; "none": N seeds.
+  /// "seeds": floor(N int_B rho / int_VOI rho) seeds fill the bounding box B;
+  /// "density": N seeds, rho falling off away from the VOI; "none": N seeds.
   std::string preprocess = "seeds";
-  double min_volume = 0.1;        ///< drop seeds whose clipped cell is below this x |VOI| / N
+  double min_volume = 0.1;        ///< drop seeds whose clipped cell keeps less than this of its box cell
   MergeOptions merge;             ///< junction re-optimisation
   /// Throws InputError naming the first invalid option.
   void validate() const;

@@ -11,7 +11,7 @@ namespace cvtmesh {
 struct MergeOptions {
   bool reoptimise = true;  ///< false: concatenation only (the "before" of Tables I-II)
   double kappa = 100;      ///< penalty stiffness outside the constraint balls
-  int max_iterations = 30;
+  int max_iterations = 10;
   void validate() const;   ///< throws InputError
 };
 
