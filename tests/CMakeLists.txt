@@ -5,6 +5,7 @@ target_link_libraries(cvtmesh_test_main PUBLIC Catch2::Catch2)
 function(cvtmesh_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:cvtmesh_test_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${CVTMESH_TEST_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE CVTMESH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                              CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
   catch_discover_tests(${name} PROPERTIES TIMEOUT 600)

@@ -9,24 +9,13 @@
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "support/linear_field.hpp"
 
 using namespace cvtmesh;
+using cvtmesh::test::linear_field;
 
 namespace {
 
-// A field linear in y, so that ||M(y)(y - x)||_p^p is a polynomial of degree
-// 2p: with a cubature margin of p the integrals are exact, and finite
-// differences test the gradient formula itself.
-Field linear_field() {
-  return Field(
-      "linear", [](const Vec3& y) { return 1.0 + 0.1 * y.x(); },
-      [](const Vec3& y, int) -> Mat3 {
-        Mat3 M;
-        M << 1 + 0.2 * y.x(), 0.05 * y.y(), 0.1, 0.03 * y.z(), 0.8 + 0.1 * y.y(), 0.02 * y.x(), 0.0,
-            0.04 * y.z(), 1.2 - 0.1 * y.z();
-        return M;
-      });
-}
 
 // int over the tet (a, b, c, d) of |y - x|^2: V/20 (sum |v_k - x|^2 + |sum (v_k - x)|^2).
 double tet_second_moment(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {

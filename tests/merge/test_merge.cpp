@@ -10,21 +10,13 @@
 #include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/merge/restricted_energy.hpp"
 #include "cvtmesh/postprocess/conformity.hpp"
+#include "support/linear_field.hpp"
 
 using namespace cvtmesh;
+using cvtmesh::test::linear_field;
 
 namespace {
 
-Field linear_field() {
-  return Field(
-      "linear", [](const Vec3&) { return 1.0; },
-      [](const Vec3& y, int) -> Mat3 {
-        Mat3 M;
-        M << 1 + 0.2 * y.x(), 0.05 * y.y(), 0.1, 0.03 * y.z(), 0.8 + 0.1 * y.y(), 0.02 * y.x(), 0.0, 0.04 * y.z(),
-            1.2 - 0.1 * y.z();
-        return M;
-      });
-}
 
 std::vector<Vec3> random_seeds(int n, unsigned seed) {
   std::mt19937_64 rng(seed);
