@@ -50,23 +50,23 @@ Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds) {
   const int n = static_cast<int>(seeds.size());
   const Delaunay dt = triangulate(seeds);
 
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(2 * 8 * static_cast<std::size_t>(n));
-  if (dt.dimension() >= 1) {
-    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-      const int a = e->first->vertex(e->second)->info();
-      const int b = e->first->vertex(e->third)->info();
-      edges.emplace_back(a, b);
-      edges.emplace_back(b, a);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
+  // Counting pass, then fill: the CSR arrays without sorting all edges.
   Neighbours nb;
   nb.offset.assign(n + 1, 0);
-  for (const auto& e : edges) ++nb.offset[e.first + 1];
+  if (dt.dimension() < 1) return nb;
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    ++nb.offset[e->first->vertex(e->second)->info() + 1];
+    ++nb.offset[e->first->vertex(e->third)->info() + 1];
+  }
   for (int i = 0; i < n; ++i) nb.offset[i + 1] += nb.offset[i];
-  nb.index.reserve(edges.size());
-  for (const auto& e : edges) nb.index.push_back(e.second);
+  nb.index.resize(nb.offset[n]);
+  std::vector<int> fill(nb.offset.begin(), nb.offset.end() - 1);
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    const int a = e->first->vertex(e->second)->info(), b = e->first->vertex(e->third)->info();
+    nb.index[fill[a]++] = b;
+    nb.index[fill[b]++] = a;
+  }
+  for (int i = 0; i < n; ++i) std::sort(nb.index.begin() + nb.offset[i], nb.index.begin() + nb.offset[i + 1]);
   return nb;
 }
 
