@@ -11,6 +11,7 @@
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/seeds_io.hpp"
 #include "cvtmesh/postprocess/atomic_file.hpp"
+#include "cvtmesh/postprocess/openfoam_writer.hpp"
 
 namespace {
 
@@ -18,7 +19,7 @@ using namespace cvtmesh;
 
 struct RunArgs {
   std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs";
-  std::string out = "mesh.vtu", report, seeds_out, seeds_in;
+  std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam;
   int seeds = 1000, p = 2, threads = 0, max_iter = 50, lloyd_iter = 20;
   std::uint64_t seed = 1;
   double tolerance = 1e-3;
@@ -78,6 +79,7 @@ int run(RunArgs a, const CLI::App& cmd) {
     };
   const Result res = mesh(domain, field, opt);
   if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data);
+  if (!a.openfoam.empty()) write_openfoam(a.openfoam, res.mesh);
   if (!a.report.empty()) write_text(a.report, report_json(res.report));
   if (!a.seeds_out.empty()) write_points(a.seeds_out, res.seeds);
   const Report& r = res.report;
@@ -146,6 +148,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--descent", ra.descent, "lbfgs | steepest")->capture_default_str();
   run_cmd->add_option("--out", ra.out, "the mesh (VTU); empty to skip")->capture_default_str();
+  run_cmd->add_option("--openfoam", ra.openfoam, "an OpenFOAM case directory (constant/polyMesh, system/)");
   run_cmd->add_option("--report", ra.report, "a JSON report");
   run_cmd->add_option("--seeds-out", ra.seeds_out, "the optimised seeds, one 'x y z' per line");
   run_cmd->add_option("--seeds-in", ra.seeds_in, "initial seeds instead of sampling");

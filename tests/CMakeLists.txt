@@ -37,3 +37,16 @@ set(CVTMESH_TEST_LIBS cvtmesh_kdtree)
 cvtmesh_test(test_kdtree kdtree/test_kdtree.cpp)
 set(CVTMESH_TEST_LIBS cvtmesh_api)
 cvtmesh_test(test_merge merge/test_merge.cpp)
+
+# OpenFOAM's checkMesh on a box case for each method. (On the torus, checkMesh
+# still flags the concave, finely faceted boundary cells: skewness and one
+# face pyramid; see the open issue on simulator-ready meshes.)
+foreach(method exact hierarchical)
+  foreach(domain box cube20)
+    add_test(NAME checkMesh_${method}_${domain}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam.sh $<TARGET_FILE:cvtmesh>
+                     ${CMAKE_CURRENT_BINARY_DIR}/foam_${method}_${domain} --method ${method} --domain ${domain}
+                     --field radial --p 4 --seeds 400 --leaf-seeds 100 --depth 2 --max-iter 10 --lloyd-iter 10)
+    set_tests_properties(checkMesh_${method}_${domain} PROPERTIES TIMEOUT 600)
+  endforeach()
+endforeach()

@@ -9,6 +9,7 @@
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
+#include "cvtmesh/postprocess/openfoam_writer.hpp"
 #include "cvtmesh/postprocess/vtu_writer.hpp"
 
 using namespace cvtmesh;
@@ -82,4 +83,42 @@ TEST_CASE("the VTU writer writes whole files with one value per cell") {
   CHECK(text.find("faceoffsets") != std::string::npos);
   CHECK_THROWS(write_vtu(path, mesh, {{"bad", {1.0}}}));
   CHECK_THROWS(write_vtu("/nonexistent-dir/x.vtu", mesh, {}));
+}
+
+namespace {
+std::vector<long> read_labels(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line) && line != "}") {
+  }
+  long n = 0;
+  in >> n;
+  char paren;
+  in >> paren;
+  std::vector<long> v(n);
+  for (long& x : v) in >> x;
+  return v;
+}
+}  // namespace
+
+TEST_CASE("the OpenFOAM case lists internal faces first, upper-triangular, owner below neighbour") {
+  const Domain cube = make_cube_grid(3);
+  const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 80, 61));
+  const std::string dir = "/tmp/cvtmesh_test_foam";
+  write_openfoam(dir, mesh);
+  const auto owner = read_labels(dir + "/constant/polyMesh/owner");
+  const auto neighbour = read_labels(dir + "/constant/polyMesh/neighbour");
+  REQUIRE(static_cast<int>(owner.size()) == mesh.face_count());
+  REQUIRE(!neighbour.empty());
+  for (std::size_t f = 0; f < neighbour.size(); ++f) {
+    CHECK(owner[f] < neighbour[f]);
+    if (f > 0) CHECK(std::make_pair(owner[f - 1], neighbour[f - 1]) <= std::make_pair(owner[f], neighbour[f]));
+  }
+  for (const char* file : {"points", "faces", "boundary"})
+    CHECK(std::ifstream(dir + "/constant/polyMesh/" + file).good());
+  for (const char* file : {"controlDict", "fvSchemes", "fvSolution"}) CHECK(std::ifstream(dir + "/system/" + file).good());
+  // Writing again replaces the case whole.
+  write_openfoam(dir, mesh);
+  CHECK(read_labels(dir + "/constant/polyMesh/owner").size() == owner.size());
+  CHECK_THROWS(write_openfoam("/nonexistent-dir/case", mesh));
 }

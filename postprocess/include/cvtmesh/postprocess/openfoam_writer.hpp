@@ -1,0 +1,20 @@
+// OpenFOAM polyMesh writer: a complete case directory that checkMesh reads at
+// once (constant/polyMesh/{points,faces,owner,neighbour,boundary} and a minimal
+// system/{controlDict,fvSchemes,fvSolution}).
+//
+// OpenFOAM's conventions: the owner of a face is its lower cell, its normal
+// points from owner to neighbour, internal faces come first in upper-triangular
+// order (by owner, then neighbour), boundary faces follow, grouped by patch.
+#pragma once
+#include <string>
+
+#include "cvtmesh/postprocess/polymesh.hpp"
+
+namespace cvtmesh {
+
+/// Writes the case into a temporary directory beside `dir`, then renames it
+/// to `dir` (replacing a previous case there). All boundary faces form one
+/// `walls` patch. Throws std::runtime_error when the directory cannot be written.
+void write_openfoam(const std::string& dir, const PolyMesh& mesh);
+
+}  // namespace cvtmesh

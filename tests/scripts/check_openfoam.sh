@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Writes an OpenFOAM case with cvtmesh and runs OpenFOAM's own checkMesh on it:
+# it must end with "Mesh OK." and report no failed check.
+# usage: check_openfoam.sh CVTMESH_BINARY CASE_DIR [cvtmesh run options...]
+set -euo pipefail
+bin=$1
+case_dir=$2
+shift 2
+rm -rf "$case_dir"
+"$bin" run --quiet --out "" --openfoam "$case_dir" "$@"
+if [ ! -f /usr/share/openfoam/etc/bashrc ]; then
+  echo "OpenFOAM is not installed (apt-get install openfoam)" >&2
+  exit 1
+fi
+set +eu
+# shellcheck disable=SC1091
+source /usr/share/openfoam/etc/bashrc
+set -eu
+log=$(checkMesh -case "$case_dir" 2>&1)
+echo "$log" | tail -n 25
+echo "$log" | grep -q "Mesh OK." || { echo "checkMesh did not report Mesh OK." >&2; exit 1; }
+if echo "$log" | grep -q -E "^\s*\*\*\*|Failed [1-9][0-9]* mesh checks"; then
+  echo "checkMesh reported a failed check" >&2
+  exit 1
+fi
