@@ -37,6 +37,20 @@ std::vector<double> cell_volumes(const Box& box, const std::vector<Vec3>& seeds)
   return v;
 }
 
+// A small hierarchical run: N seeds, leaves of about leaf seeds, few iterations.
+Options hierarchical(int seeds, int leaf, int depth, int p) {
+  Options opt;
+  opt.method = "hierarchical";
+  opt.seeds = seeds;
+  opt.leaf_seeds = leaf;
+  opt.depth = depth;
+  opt.solver.p = p;
+  opt.solver.max_iterations = 8;
+  opt.solver.lloyd_iterations = 5;
+  opt.merge.max_iterations = 8;
+  return opt;
+}
+
 }  // namespace
 
 TEST_CASE("junction seeds are those whose cells touch the cutting plane") {
@@ -118,15 +132,7 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
 TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
   const Domain box = load_domain("box");
   const Field field = make_field("levy", box);
-  Options opt;
-  opt.method = "hierarchical";
-  opt.seeds = 400;
-  opt.leaf_seeds = 100;
-  opt.depth = 2;
-  opt.solver.p = 4;
-  opt.solver.max_iterations = 8;
-  opt.solver.lloyd_iterations = 5;
-  opt.merge.max_iterations = 8;
+  Options opt = hierarchical(400, 100, 2, 4);
   opt.threads = 1;
   const Result one = mesh(box, field, opt);
   opt.threads = 2;
@@ -141,14 +147,7 @@ TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
 
 TEST_CASE("a hierarchical mesh of the torus tiles it after the clip") {
   const Domain torus = load_domain("torus");
-  Options opt;
-  opt.method = "hierarchical";
-  opt.seeds = 500;
-  opt.leaf_seeds = 150;
-  opt.depth = 3;
-  opt.solver.p = 4;
-  opt.solver.max_iterations = 8;
-  opt.merge.max_iterations = 8;
+  const Options opt = hierarchical(500, 150, 3, 4);
   const Result r = mesh(torus, make_field("radial", torus), opt);
   CHECK(r.report.valid);
   CHECK(r.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
@@ -174,15 +173,8 @@ TEST_CASE("the density fall-off is 1 in the VOI and decays outside it") {
 TEST_CASE("hierarchical meshes with each pre-processing tile the torus") {
   const Domain torus = load_domain("torus");
   for (const char* pre : {"density", "none"}) {
-    Options opt;
-    opt.method = "hierarchical";
+    Options opt = hierarchical(400, 150, 2, 2);
     opt.preprocess = pre;
-    opt.seeds = 400;
-    opt.leaf_seeds = 150;
-    opt.depth = 2;
-    opt.solver.p = 2;
-    opt.solver.max_iterations = 5;
-    opt.merge.max_iterations = 5;
     const Result r = mesh(torus, make_field("iso", torus), opt);
     INFO(pre);
     CHECK(r.report.valid);
