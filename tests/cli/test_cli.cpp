@@ -63,7 +63,7 @@ TEST_CASE("the default run writes a VTU that VTK reads back, and a report") {
                           "\"threads\"", "\"grad_norm\"", "\"shape_ratio\"", "\"history\"", "\"mean\"", "\"std\""})
     CHECK(json.find(key) != std::string::npos);
   const std::string check = "/usr/bin/python3 " + std::string(CVTMESH_TEST_SCRIPTS) + "/check_vtu.py " + mesh +
-                            " --cells 300 --volume 1 --arrays seed_id,volume,energy,shape_ratio,grad_norm";
+                            " --convex --cells 300 --volume 1 --arrays seed_id,volume,energy,shape_ratio,grad_norm";
   CHECK(std::system(check.c_str()) == 0);
 }
 

@@ -27,6 +27,8 @@ def main():
     ap.add_argument("--cells", type=int)
     ap.add_argument("--volume", type=float)
     ap.add_argument("--arrays", default="")
+    ap.add_argument("--convex", action="store_true",
+                    help="also require every cell to be convex (a convex VOI gives convex cells)")
     a = ap.parse_args()
 
     out = vtk.vtkStringOutputWindow()
@@ -59,13 +61,25 @@ def main():
         nfaces = stream[k]
         k += 1
         vol = 0.0
+        loops = []
         for _ in range(nfaces):
             m = stream[k]
             loop = pts[stream[k + 1:k + 1 + m]]
+            loops.append(loop)
             k += 1 + m
             o = loop[0]
             for j in range(1, m - 1):
                 vol += np.dot(o, np.cross(loop[j], loop[j + 1])) / 6.0
+        if a.convex:
+            # No vertex of the cell beyond any of its face planes (outward normals).
+            allp = np.concatenate(loops)
+            size = np.ptp(allp, axis=0).max()
+            for loop in loops:
+                normal = sum(np.cross(loop[j], loop[(j + 1) % len(loop)]) for j in range(len(loop)))
+                normal /= np.linalg.norm(normal)
+                if ((allp - loop[0]) @ normal).max() > 1e-9 * size:
+                    problems.append(f"cell {c} is not convex, or a face is oriented inwards")
+                    break
         if vol <= 0:
             problems.append(f"cell {c} has volume {vol} (faces not oriented outwards)")
             break
