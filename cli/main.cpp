@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
                  ", p=" + std::to_string(c.p) + "): " + c.what;
   run_cmd->add_option("--case", ra.case_name, case_help);
   run_cmd->add_option("--domain", ra.domain,
-                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere-hole | cube20 | file.node/.ele/.mesh")
+                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere-hole | cube20 | file.node/.ele/.mesh/.msh")
       ->capture_default_str();
   run_cmd->add_option("--field", ra.field, "iso | constant | radial[:cx,cy,cz] | levy | cylinder | periodic")
       ->capture_default_str();

@@ -5,6 +5,7 @@ add_library(cvtmesh_engine
   src/box_tree.cpp
   src/domain.cpp
   src/domain_io.cpp
+  src/gmsh_reader.cpp
   src/builtin_domains.cpp
   src/tetgen_adapter.cpp
   src/field.cpp

@@ -236,9 +236,10 @@ Domain load_domain(const std::string& spec) {
   if (spec == "cube20") return make_cube_grid(20);
   if (ends_with(spec, ".node") || ends_with(spec, ".ele")) return read_tetgen(spec);
   if (ends_with(spec, ".mesh")) return read_medit(spec);
+  if (ends_with(spec, ".msh")) return read_gmsh(spec);
   throw InputError("unknown domain '" + spec +
                    "' (expected box[:x0,y0,z0,x1,y1,z1], torus[:R,r], sphere-hole, cube20, "
-                   "or a .node/.ele/.mesh file)");
+                   "or a .node/.ele/.mesh/.msh file)");
 }
 
 }  // namespace cvtmesh

@@ -103,3 +103,35 @@ TEST_CASE("point location finds the containing tetrahedron") {
   CHECK(d.locate(Vec3(0.3, 0.6, 0.2)) >= 0);
   CHECK(d.locate(Vec3(1.3, 0.6, 0.2)) < 0);
 }
+
+TEST_CASE("Gmsh .msh files written by gmsh itself (2.2 and 4.1) are read with their physical tags") {
+  const std::string geo = write_file("box.geo",
+                                     "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 2, 1};\n"
+                                     "Physical Volume(7) = {1};\nMesh.CharacteristicLengthMax = 0.4;\n");
+  for (const char* format : {"msh22", "msh41"}) {
+    const std::string out = "/tmp/cvtmesh_test_box_" + std::string(format) + ".msh";
+    const std::string cmd = "gmsh -3 " + geo + " -format " + format + " -o " + out + " > /dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const Domain d = load_domain(out);
+    INFO(format);
+    CHECK(d.volume() == Approx(2.0).epsilon(1e-12));
+    CHECK(d.is_convex());
+    for (int r : d.tet_region()) CHECK(r == 7);
+  }
+}
+
+TEST_CASE("malformed Gmsh files name the line") {
+  const std::string head = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  CHECK_THROWS_WITH(read_gmsh(write_file("a.msh", head + "$Nodes\n4\n1 0 0 0\n2 1 0 0\n")),
+                    Contains("a.msh:7: expected a node line but the file ended"));
+  CHECK_THROWS_WITH(read_gmsh(write_file("b.msh", head + "$Nodes\n1\n1 0 zero 0\n$EndNodes\n")),
+                    Contains("b.msh:6: expected 'tag x y z'"));
+  CHECK_THROWS_WITH(read_gmsh(write_file("c.msh", "$MeshFormat\n4.1 1 8\n$EndMeshFormat\n")),
+                    Contains("binary"));
+  CHECK_THROWS_WITH(read_gmsh(write_file("d.msh", "")), Contains("empty"));
+  CHECK_THROWS_AS(read_gmsh(write_file("e.msh", "\x7f\x45\x4c\x46\x02\x01\x01garbage\n")), InputError);
+  CHECK_THROWS_WITH(read_gmsh(write_file("f.msh", head + "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n"
+                                                          "$EndNodes\n$Elements\n1\n1 4 0 1 2 3 9\n$EndElements\n")),
+                    Contains("unknown node 9"));
+  CHECK_THROWS_WITH(read_gmsh(write_file("g.msh", head + "$Nodes\n1\n1 0 0 0\n$EndNodes\n")), Contains("no tetrahedra"));
+}

@@ -1,4 +1,4 @@
-// Readers of tetrahedral meshes: TetGen .node/.ele and Medit .mesh.
+// Readers of tetrahedral meshes: TetGen .node/.ele, Medit .mesh, Gmsh .msh.
 // Each rejects a malformed file with InputError "file:line: expected ...".
 #pragma once
 #include <string>
@@ -12,8 +12,11 @@ Domain read_tetgen(const std::string& path);
 /// Reads a Medit .mesh file (Vertices and Tetrahedra sections; refs become regions).
 Domain read_medit(const std::string& path);
 
+/// Reads a Gmsh .msh file, ASCII version 2.2 or 4.1 (tetrahedra; physical tags become regions).
+Domain read_gmsh(const std::string& path);
+
 /// A built-in spec (box, box:x0,y0,z0,x1,y1,z1, torus, torus:R,r, sphere-hole, cube20)
-/// or a file path (.node, .ele, .mesh).
+/// or a file path (.node, .ele, .mesh, .msh).
 Domain load_domain(const std::string& spec);
 
 }  // namespace cvtmesh

@@ -1,0 +1,163 @@
+// Gmsh .msh reader, ASCII versions 2.2 and 4.1: tetrahedra (element type 4)
+// and their physical tags (as region ids); other elements are skipped.
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "cvtmesh/engine/domain_io.hpp"
+#include "cvtmesh/engine/error.hpp"
+
+namespace cvtmesh {
+
+namespace {
+
+// A line-oriented reader that names the line of every error.
+class Lines {
+ public:
+  explicit Lines(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) throw InputError(path + ": cannot open file");
+  }
+  bool next(std::string& line) {
+    while (std::getline(in_, line)) {
+      ++number_;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (line.find_first_not_of(" \t") != std::string::npos) return true;
+    }
+    return false;
+  }
+  std::string require(const std::string& what) {
+    std::string line;
+    if (!next(line)) fail(what + " but the file ended");
+    return line;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path_ + ":" + std::to_string(number_) + ": expected " + what);
+  }
+  // Reads `count` numbers of the current line (or fails naming `what`).
+  template <class T>
+  std::vector<T> numbers(const std::string& line, const std::string& what, std::size_t at_least = 1) const {
+    std::istringstream s(line);
+    std::vector<T> v;
+    T x;
+    while (s >> x) v.push_back(x);
+    if (!s.eof() || v.size() < at_least) fail(what);
+    return v;
+  }
+  int number() const { return number_; }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  int number_ = 0;
+};
+
+void skip_section(Lines& in, const std::string& name) {
+  const std::string end = "$End" + name.substr(1);
+  std::string line;
+  while (in.next(line))
+    if (line == end) return;
+  in.fail(end + " but the file ended");
+}
+
+}  // namespace
+
+Domain read_gmsh(const std::string& path) {
+  Lines in(path);
+  std::string line;
+  double version = 0;
+  std::map<long, int> node_index;  // Gmsh node tag -> our index
+  std::vector<Vec3> pts;
+  std::vector<std::array<long, 4>> tet_tags;
+  std::vector<int> region;
+  std::map<int, int> volume_physical;  // 4.1: volume entity -> first physical tag
+  if (!in.next(line)) throw InputError(path + ": file is empty");
+  do {
+    if (line == "$MeshFormat") {
+      const auto v = in.numbers<double>(in.require("the format line"), "'version file-type data-size'", 3);
+      version = v[0];
+      if (v[1] != 0) in.fail("an ASCII mesh (file-type 0); binary .msh files are not supported");
+      if (version != 2.2 && std::floor(version) != 4) in.fail("format version 2.2 or 4.1");
+      if (in.require("$EndMeshFormat") != "$EndMeshFormat") in.fail("$EndMeshFormat");
+    } else if (line == "$Entities" && version >= 4) {
+      const auto n = in.numbers<long>(in.require("entity counts"), "four entity counts", 4);
+      for (long k = 0; k < n[0] + n[1] + n[2]; ++k) in.require("an entity");
+      for (long k = 0; k < n[3]; ++k) {
+        const auto v = in.numbers<double>(in.require("a volume entity"), "a volume entity", 8);
+        const long nphys = std::lround(v[7]);
+        if (nphys > 0 && static_cast<long>(v.size()) > 8) volume_physical[static_cast<int>(v[0])] = static_cast<int>(v[8]);
+      }
+      if (in.require("$EndEntities") != "$EndEntities") in.fail("$EndEntities");
+    } else if (line == "$Nodes") {
+      if (version == 0) in.fail("$MeshFormat before $Nodes");
+      if (version < 4) {
+        const long n = in.numbers<long>(in.require("the number of nodes"), "the number of nodes")[0];
+        for (long k = 0; k < n; ++k) {
+          const auto v = in.numbers<double>(in.require("a node line"), "'tag x y z'", 4);
+          node_index[std::lround(v[0])] = static_cast<int>(pts.size());
+          pts.emplace_back(v[1], v[2], v[3]);
+        }
+      } else {
+        const auto h = in.numbers<long>(in.require("the nodes header"), "'blocks nodes min max'", 4);
+        for (long b = 0; b < h[0]; ++b) {
+          const auto bh = in.numbers<long>(in.require("a node block header"), "'dim tag parametric count'", 4);
+          std::vector<long> tags;
+          for (long k = 0; k < bh[3]; ++k) tags.push_back(in.numbers<long>(in.require("a node tag"), "a node tag")[0]);
+          for (long k = 0; k < bh[3]; ++k) {
+            const auto v = in.numbers<double>(in.require("node coordinates"), "'x y z'", 3);
+            node_index[tags[k]] = static_cast<int>(pts.size());
+            pts.emplace_back(v[0], v[1], v[2]);
+          }
+        }
+      }
+      if (in.require("$EndNodes") != "$EndNodes") in.fail("$EndNodes");
+    } else if (line == "$Elements") {
+      if (version < 4) {
+        const long n = in.numbers<long>(in.require("the number of elements"), "the number of elements")[0];
+        for (long k = 0; k < n; ++k) {
+          const auto v = in.numbers<long>(in.require("an element line"), "'tag type ntags tags... nodes...'", 3);
+          if (v[1] != 4) continue;
+          const long ntags = v[2];
+          if (static_cast<long>(v.size()) != 3 + ntags + 4) in.fail("a tetrahedron with 4 nodes");
+          tet_tags.push_back({v[3 + ntags], v[4 + ntags], v[5 + ntags], v[6 + ntags]});
+          region.push_back(ntags > 0 ? static_cast<int>(v[3]) : 0);
+        }
+      } else {
+        const auto h = in.numbers<long>(in.require("the elements header"), "'blocks elements min max'", 4);
+        for (long b = 0; b < h[0]; ++b) {
+          const auto bh = in.numbers<long>(in.require("an element block header"), "'dim tag type count'", 4);
+          for (long k = 0; k < bh[3]; ++k) {
+            const auto v = in.numbers<long>(in.require("an element"), "'tag nodes...'", 2);
+            if (bh[2] != 4) continue;
+            if (v.size() != 5) in.fail("a tetrahedron with 4 nodes");
+            tet_tags.push_back({v[1], v[2], v[3], v[4]});
+            const auto phys = volume_physical.find(static_cast<int>(bh[1]));
+            region.push_back(phys != volume_physical.end() ? phys->second : static_cast<int>(bh[1]));
+          }
+        }
+      }
+      if (in.require("$EndElements") != "$EndElements") in.fail("$EndElements");
+    } else if (!line.empty() && line[0] == '$') {
+      skip_section(in, line);
+    } else {
+      in.fail("a section such as $MeshFormat, $Nodes or $Elements");
+    }
+  } while (in.next(line));
+  if (version == 0) throw InputError(path + ": no $MeshFormat section");
+  if (tet_tags.empty()) throw InputError(path + ": no tetrahedra (element type 4)");
+  std::vector<std::array<int, 4>> tets(tet_tags.size());
+  for (std::size_t t = 0; t < tet_tags.size(); ++t)
+    for (int k = 0; k < 4; ++k) {
+      const auto it = node_index.find(tet_tags[t][k]);
+      if (it == node_index.end())
+        throw InputError(path + ": tetrahedron " + std::to_string(t + 1) + " refers to unknown node " +
+                         std::to_string(tet_tags[t][k]));
+      tets[t][k] = it->second;
+    }
+  // Gmsh orders tetrahedra either way round; orient them positively.
+  for (auto& t : tets)
+    if (tet_volume(pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]) < 0) std::swap(t[2], t[3]);
+  return Domain(path, std::move(pts), std::move(tets), std::move(region));
+}
+
+}  // namespace cvtmesh
