@@ -10,7 +10,7 @@
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/seeds_io.hpp"
-#include "cvtmesh/postprocess/atomic_file.hpp"
+#include "cvtmesh/engine/atomic_file.hpp"
 #include "cvtmesh/postprocess/openfoam_writer.hpp"
 
 namespace {

@@ -16,7 +16,8 @@ add_library(cvtmesh_engine
   src/sampling.cpp
   src/descent.cpp
   src/solver.cpp
-  src/seeds_io.cpp)
+  src/seeds_io.cpp
+  src/atomic_file.cpp)
 target_include_directories(cvtmesh_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
 # CGAL only where the Delaunay triangulation is built.

@@ -2,7 +2,6 @@ add_library(cvtmesh_postprocess
   src/polymesh.cpp
   src/build_mesh.cpp
   src/mesh_check.cpp
-  src/atomic_file.cpp
   src/vtu_writer.cpp
   src/conformity.cpp
   src/openfoam_writer.cpp)

@@ -1,17 +1,12 @@
 #include "cvtmesh/engine/evaluation.hpp"
 
-#include <chrono>
-
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 
 namespace cvtmesh {
 
 Evaluation evaluate(const Region& region, const LpEnergy& energy, const std::vector<Vec3>& seeds) {
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
   const RestrictedDiagram rvd(region, seeds);
-  const auto t1 = clock::now();
   Evaluation ev;
   const int n = rvd.size();
   ev.cell.resize(n);
@@ -26,8 +21,6 @@ Evaluation evaluate(const Region& region, const LpEnergy& energy, const std::vec
     ev.gradient[i] = ev.cell[i].gradient;
   }
   ev.topology = rvd.neighbours().hash();
-  ev.delaunay_seconds = std::chrono::duration<double>(t1 - t0).count();
-  ev.cells_seconds = std::chrono::duration<double>(clock::now() - t1).count();
   return ev;
 }
 

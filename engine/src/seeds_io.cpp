@@ -1,11 +1,10 @@
 #include "cvtmesh/engine/seeds_io.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
+#include "cvtmesh/engine/atomic_file.hpp"
 #include "cvtmesh/engine/error.hpp"
 
 namespace cvtmesh {
@@ -31,20 +30,13 @@ std::vector<Vec3> read_points(const std::string& path) {
 }
 
 void write_points(const std::string& path, const std::vector<Vec3>& points) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path + ": cannot write");
-    out.precision(17);
-    for (const Vec3& p : points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": writing failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": writing failed");
+  try {
+    AtomicFile file(path);
+    file.stream().precision(17);
+    for (const Vec3& p : points) file.stream() << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    file.commit();
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
   }
 }
 

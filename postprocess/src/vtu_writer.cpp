@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "cvtmesh/postprocess/atomic_file.hpp"
+#include "cvtmesh/engine/atomic_file.hpp"
 
 namespace cvtmesh {
 

@@ -15,8 +15,6 @@ struct Evaluation {
   std::vector<Vec3> gradient;      ///< N, dE/dx_i
   std::vector<CellIntegrals> cell; ///< N
   std::uint64_t topology = 0;      ///< hash of the Delaunay adjacency
-  double delaunay_seconds = 0;
-  double cells_seconds = 0;        ///< clipping and integration
 };
 
 /// seeds: N points. Evaluates the energy, gradient and per-cell integrals.

@@ -1,4 +1,4 @@
-#include "cvtmesh/postprocess/atomic_file.hpp"
+#include "cvtmesh/engine/atomic_file.hpp"
 
 #include <cstdio>
 #include <stdexcept>
