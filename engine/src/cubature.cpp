@@ -32,7 +32,7 @@ void compositions(int total, int parts, std::vector<int>& beta, int slot,
 
 SimplexRule grundmann_moeller(int dimension, int degree) {
   if (dimension < 1 || dimension > 3) throw std::invalid_argument("simplex dimension must be 1..3");
-  const int s = degree <= 1 ? 0 : (degree - 1 + 1) / 2;  // smallest s with 2s+1 >= degree
+  const int s = degree <= 1 ? 0 : degree / 2;  // smallest s with 2s+1 >= degree
   const int d = 2 * s + 1;
   const int n = dimension;
   SimplexRule rule;
