@@ -38,20 +38,21 @@ void check_run(const Result& r, const Domain& d) {
 constexpr double REGRESSION_BOX_ENERGY = 4.4760690286779111e-06;
 constexpr double REGRESSION_TORUS_ENERGY = 0.00014565655455213607;
 
-TEST_CASE("regression: box, constant anisotropy, p = 4, N = 500") {
-  const Domain box = load_domain("box");
-  const Result r = mesh(box, make_field("constant", box), small_run(4));
-  check_run(r, box);
+// Runs the stored case and compares its final energy with the stored value.
+void check_regression(const std::string& domain, const std::string& field, double stored) {
+  const Domain d = load_domain(domain);
+  const Result r = mesh(d, make_field(field, d), small_run(4));
+  check_run(r, d);
   INFO("energy " << std::setprecision(17) << r.report.energy);
-  CHECK(r.report.energy == Approx(REGRESSION_BOX_ENERGY).epsilon(1e-6));
+  CHECK(r.report.energy == Approx(stored).epsilon(1e-6));
+}
+
+TEST_CASE("regression: box, constant anisotropy, p = 4, N = 500") {
+  check_regression("box", "constant", REGRESSION_BOX_ENERGY);
 }
 
 TEST_CASE("regression: torus, radial anisotropy, p = 4, N = 500") {
-  const Domain torus = load_domain("torus");
-  const Result r = mesh(torus, make_field("radial", torus), small_run(4));
-  check_run(r, torus);
-  INFO("energy " << std::setprecision(17) << r.report.energy);
-  CHECK(r.report.energy == Approx(REGRESSION_TORUS_ENERGY).epsilon(1e-6));
+  check_regression("torus", "radial", REGRESSION_TORUS_ENERGY);
 }
 
 TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
