@@ -28,6 +28,8 @@ struct RunArgs {
   std::string preprocess = "seeds";
   double min_volume = 0.1;
   bool no_reopt = false;
+  double sliver_face = CleanOptions{}.sliver_face, tiny_edge = CleanOptions{}.tiny_edge,
+         max_shift = CleanOptions{}.max_shift;
 };
 
 struct EnergyArgs {
@@ -67,6 +69,9 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.preprocess = a.preprocess;
   opt.min_volume = a.min_volume;
   opt.merge.reoptimise = !a.no_reopt;
+  opt.clean.sliver_face = a.sliver_face;
+  opt.clean.tiny_edge = a.tiny_edge;
+  opt.clean.max_shift = a.max_shift;
   opt.solver.p = a.p;
   opt.solver.max_iterations = a.max_iter;
   opt.solver.lloyd_iterations = a.lloyd_iter;
@@ -140,6 +145,13 @@ int main(int argc, char** argv) {
                       "when clipped by the VOI")
       ->capture_default_str();
   run_cmd->add_flag("--no-reoptimise", ra.no_reopt, "hierarchical: merge by concatenation only");
+  run_cmd->add_option("--sliver-face", ra.sliver_face,
+                      "weld away faces of area below this times V^(2/3) of their cell, e.g. 0.005 (0 = keep all)")
+      ->capture_default_str();
+  run_cmd->add_option("--tiny-edge", ra.tiny_edge, "weld edges shorter than this times V^(1/3), e.g. 0.02 (0 = keep all)")
+      ->capture_default_str();
+  run_cmd->add_option("--max-shift", ra.max_shift, "welding moves no point farther than this times V^(1/3)")
+      ->capture_default_str();
   run_cmd->add_option("--threads", ra.threads, "worker threads (0 = all cores)")->capture_default_str();
   run_cmd->add_option("--seed", ra.seed, "random seed of the initial sampling")->capture_default_str();
   run_cmd->add_option("--max-iter", ra.max_iter, "iterations per descent stage")->capture_default_str();

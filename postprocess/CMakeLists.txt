@@ -4,6 +4,9 @@ add_library(cvtmesh_postprocess
   src/mesh_check.cpp
   src/vtu_writer.cpp
   src/conformity.cpp
+  src/cell_geometry.cpp
+  src/clean_mesh.cpp
+  src/quality.cpp
   src/openfoam_writer.cpp)
 target_include_directories(cvtmesh_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine PRIVATE CGAL::CGAL)

@@ -21,7 +21,7 @@ cvtmesh_test(test_engine
   engine/test_solver.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_postprocess)
-cvtmesh_test(test_postprocess postprocess/test_mesh.cpp)
+cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_api)
 cvtmesh_test(test_api api/test_regression.cpp)
@@ -39,8 +39,8 @@ set(CVTMESH_TEST_LIBS cvtmesh_api)
 cvtmesh_test(test_merge merge/test_merge.cpp)
 
 # OpenFOAM's checkMesh on a box case for each method. (On the torus, checkMesh
-# still flags the concave, finely faceted boundary cells: skewness and one
-# face pyramid; see the open issue on simulator-ready meshes.)
+# still flags the small boundary faces where a cell's boundary crosses a crease
+# of the faceted surface as skewed; see the README.)
 foreach(method exact hierarchical)
   foreach(domain box cube20)
     add_test(NAME checkMesh_${method}_${domain}
@@ -50,3 +50,15 @@ foreach(method exact hierarchical)
     set_tests_properties(checkMesh_${method}_${domain} PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()
+
+# The quality report agrees with checkMesh's skewness and non-orthogonality,
+# on the torus (where both are far from zero), with and without welding.
+add_test(NAME quality_matches_checkMesh
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_checkmesh.sh $<TARGET_FILE:cvtmesh>
+                 ${CMAKE_CURRENT_BINARY_DIR}/quality_torus --domain torus --field radial --p 4 --seeds 400
+                 --max-iter 10 --lloyd-iter 10)
+add_test(NAME quality_matches_checkMesh_welded
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_checkmesh.sh $<TARGET_FILE:cvtmesh>
+                 ${CMAKE_CURRENT_BINARY_DIR}/quality_torus_welded --domain torus --field radial --p 4 --seeds 400
+                 --max-iter 10 --lloyd-iter 10 --sliver-face 0.005 --tiny-edge 0.02)
+set_tests_properties(quality_matches_checkMesh quality_matches_checkMesh_welded PROPERTIES TIMEOUT 300)

@@ -67,6 +67,10 @@ void Options::validate() const {
   if (preprocess != "seeds" && preprocess != "density" && preprocess != "none")
     throw InputError("unknown preprocessing '" + preprocess + "' (expected seeds, density or none)");
   if (!(min_volume >= 0) || min_volume >= 1) throw InputError("min volume must be in [0, 1)");
+  if (!(clean.sliver_face >= 0 && clean.sliver_face <= 0.5))
+    throw InputError("the sliver face threshold must be in [0, 0.5]");
+  if (!(clean.tiny_edge >= 0 && clean.tiny_edge <= 0.5)) throw InputError("the tiny edge threshold must be in [0, 0.5]");
+  if (!(clean.max_shift >= 0 && clean.max_shift <= 0.5)) throw InputError("the largest weld shift must be in [0, 0.5]");
   SplitOptions split;
   split.max_depth = depth;
   split.leaf_seeds = leaf_seeds;
@@ -120,6 +124,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   }
   const Evaluation ev = evaluate(region, LpEnergy(field, options.solver.p, options.solver.cubature_margin), out.seeds);
   out.mesh = build_mesh(region, out.seeds);
+  out.report.cleaning = clean_mesh(out.mesh, options.clean);
   const MeshCheck check = check_mesh(out.mesh, domain.volume());
 
   const int cells = out.mesh.cell_count();
@@ -134,6 +139,8 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   }
   out.cell_data = {{"seed_id", seed_id}, {"region", reg}, {"volume", check.cell_volume},
                    {"energy", energy}, {"shape_ratio", ratio}, {"grad_norm", grad}};
+  Quality quality = assess_quality(out.mesh, out.seeds);
+  for (CellArray& a : quality.cell_data) out.cell_data.push_back(std::move(a));
 
   Report& r = out.report;
   r.method = options.method;
@@ -155,6 +162,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.grad_norm = Statistics::of(all_grad);
   r.shape_ratio = Statistics::of(ratio);
   r.history = std::move(solved.history);
+  r.quality = std::move(quality.stats);
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

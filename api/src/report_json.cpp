@@ -37,6 +37,12 @@ std::string report_json(const Report& r) {
     j["removed_seeds"] = r.removed_seeds;
     for (const auto& [stage, sec] : r.stage_seconds) j["stage_seconds"][stage] = sec;
   }
+  for (const QualityStat& q : r.quality) j["quality"][q.name] = {{"mean", q.mean}, {"min", q.min}, {"max", q.max}};
+  j["cleaning"] = {{"faces_welded", r.cleaning.faces_welded},
+                   {"edges_welded", r.cleaning.edges_welded},
+                   {"faces_removed", r.cleaning.faces_removed},
+                   {"rejected", r.cleaning.rejected},
+                   {"max_shift", r.cleaning.max_shift}};
   j["history"] = nlohmann::json::array();
   for (const auto& h : r.history)
     j["history"].push_back({{"seconds", h.seconds}, {"energy", h.energy}, {"stage", h.stage}, {"p", h.p}});

@@ -27,10 +27,11 @@ constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 }  // namespace
 
 Domain::Domain(std::string source, std::vector<Vec3> points, std::vector<std::array<int, 4>> tets,
-               std::vector<int> region)
+               std::vector<int> region, const std::vector<SurfaceLabel>& surface_labels)
     : source_(std::move(source)), point_(std::move(points)), tet_(std::move(tets)),
       region_(std::move(region)) {
   validate_and_index();
+  find_facets(surface_labels);
   find_walls();
 }
 
@@ -135,22 +136,88 @@ void Domain::validate_and_index() {
   boundary_tree_ = BoxTree(std::move(tri_boxes));
 }
 
+// Facets: flood fill over edge-adjacent boundary triangles that share the
+// seed triangle's plane and label. Labels on inner faces are ignored.
+void Domain::find_facets(const std::vector<SurfaceLabel>& surface_labels) {
+  const int nb = static_cast<int>(boundary_tri_.size());
+  std::map<std::array<int, 3>, int> label_of;
+  for (const SurfaceLabel& s : surface_labels) {
+    std::array<int, 3> key = s.triangle;
+    sort3(key);
+    label_of[key] = s.label;
+  }
+  boundary_label_.assign(nb, 0);
+  std::map<std::pair<int, int>, int> tri_of_edge;  // directed edge -> boundary triangle
+  for (int i = 0; i < nb; ++i) {
+    const auto& t = boundary_tri_[i];
+    const auto it = label_of.find(face_[boundary_face_id_[i]]);
+    if (it != label_of.end()) boundary_label_[i] = it->second;
+    for (int k = 0; k < 3; ++k) tri_of_edge[{t[k], t[(k + 1) % 3]}] = i;
+  }
+  const double diag = diagonal();
+  std::vector<int> facet(nb, -1);
+  facet_count_ = 0;
+  for (int s = 0; s < nb; ++s) {
+    if (facet[s] >= 0) continue;
+    const auto& ts = boundary_tri_[s];
+    const Vec3& a = point_[ts[0]];
+    const Vec3 n = (point_[ts[1]] - a).cross(point_[ts[2]] - a).normalized();
+    std::vector<int> stack = {s};
+    facet[s] = facet_count_;
+    facet_label_.push_back(boundary_label_[s]);
+    while (!stack.empty()) {
+      const auto t = boundary_tri_[stack.back()];
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int o = tri_of_edge.at({t[(k + 1) % 3], t[k]});
+        if (facet[o] >= 0 || boundary_label_[o] != boundary_label_[s]) continue;
+        const auto& to = boundary_tri_[o];
+        const Vec3 m = (point_[to[1]] - point_[to[0]]).cross(point_[to[2]] - point_[to[0]]).normalized();
+        bool flat = (m - n).norm() < tol::coplanar_rel;
+        for (int v : to) flat = flat && std::abs(n.dot(point_[v] - a)) < tol::coplanar_rel * diag;
+        if (!flat) continue;
+        facet[o] = facet_count_;
+        stack.push_back(o);
+      }
+    }
+    ++facet_count_;
+  }
+  face_facet_.assign(face_.size(), -1);
+  for (int i = 0; i < nb; ++i) face_facet_[boundary_face_id_[i]] = facet[i];
+  crease_point_.assign(point_.size(), 0);
+  for (const auto& [e, i] : tri_of_edge)
+    if (e.first < e.second && facet[i] != facet[tri_of_edge.at({e.second, e.first})]) {
+      crease_edge_.push_back(e);
+      crease_point_[e.first] = crease_point_[e.second] = 1;
+    }
+}
+
+bool Domain::is_crease(int a, int b) const {
+  return std::binary_search(crease_edge_.begin(), crease_edge_.end(), std::make_pair(std::min(a, b), std::max(a, b)));
+}
+
 // A VOI is treated as a convex polytope when its boundary triangles lie on at
-// most 64 distinct planes and every point is inside all of them.
+// most 64 distinct planes, each of one surface label, and every point is
+// inside all of them.
 void Domain::find_walls() {
   const double diag = diagonal();
   std::vector<Plane> planes;
-  for (const auto& tri : boundary_tri_) {
+  std::vector<int> labels;
+  for (std::size_t i = 0; i < boundary_tri_.size(); ++i) {
+    const auto& tri = boundary_tri_[i];
     const Vec3 &a = point_[tri[0]], &b = point_[tri[1]], &c = point_[tri[2]];
     Vec3 n = (b - a).cross(c - a);
     n.normalize();
     const Plane pl{n, n.dot(a)};
-    bool known = false;
-    for (const Plane& q : planes)
-      if ((q.n - pl.n).norm() < tol::coplanar_rel && std::abs(q.d - pl.d) < tol::coplanar_rel * diag)
-        known = true;
-    if (!known) planes.push_back(pl);
-    if (planes.size() > 64) return;
+    std::size_t j = 0;
+    while (j < planes.size() &&
+           !((planes[j].n - pl.n).norm() < tol::coplanar_rel && std::abs(planes[j].d - pl.d) < tol::coplanar_rel * diag))
+      ++j;
+    if (j == planes.size()) {
+      planes.push_back(pl);
+      labels.push_back(boundary_label_[i]);
+    }
+    if (labels[j] != boundary_label_[i] || planes.size() > 64) return;
   }
   for (const Plane& pl : planes)
     for (const Vec3& p : point_)
@@ -164,6 +231,7 @@ void Domain::find_walls() {
     if (hull.face_tag(f).id() >= 1000) return;  // the enclosing box survived: not closed
   if (std::abs(hull.volume() - volume_) > 1e-9 * volume_) return;
   wall_ = std::move(planes);
+  wall_label_ = std::move(labels);
   hull_ = std::move(hull);
 }
 

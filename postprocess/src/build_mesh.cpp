@@ -6,7 +6,6 @@
 #include <limits>
 #include <map>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
@@ -48,21 +47,13 @@ struct CellPolygons {
   std::vector<Polygon> polygon;
 };
 
-// What of the VOI a vertex lies on, and whether that is its boundary.
+// What of the VOI a vertex lies on, and whether that entity disappears from
+// the mesh: inner VOI faces, edges and points, and the edges and points
+// inside a planar boundary facet (coplanar pieces of a cell are one face).
 struct VoiTopology {
   const Domain* domain = nullptr;
-  std::vector<char> boundary_point;
-  std::unordered_set<std::int64_t> boundary_edge;
 
-  explicit VoiTopology(const Domain* d) : domain(d) {
-    if (!d) return;
-    boundary_point.assign(d->points().size(), 0);
-    for (const auto& t : d->boundary_triangles())
-      for (int k = 0; k < 3; ++k) {
-        boundary_point[t[k]] = 1;
-        boundary_edge.insert(edge_id(t[k], t[(k + 1) % 3]));
-      }
-  }
+  explicit VoiTopology(const Domain* d) : domain(d) {}
   // The atom of the VOI entity where the given VOI faces meet, and whether it is interior.
   std::pair<std::int64_t, bool> entity(const std::vector<std::int64_t>& faces) const {
     if (faces.size() == 1)
@@ -74,12 +65,15 @@ struct VoiTopology {
                                   [&](int v) { return std::find(f.begin(), f.end(), v) == f.end(); }),
                    common.end());
     }
-    if (common.size() >= 2) {
-      const std::int64_t e = edge_id(common[0], common[1]);
-      return {atom(kEdge, e), !boundary_edge.count(e)};
-    }
+    if (common.size() >= 2)
+      return {atom(kEdge, edge_id(common[0], common[1])), !domain->is_crease(common[0], common[1])};
     const int v = common.empty() ? -1 : common[0];
-    return {atom(kPoint, v), v < 0 || !boundary_point[v]};
+    return {atom(kPoint, v), v < 0 || !domain->is_crease_point(v)};
+  }
+  // Faces of a cell are grouped by plane: boundary pieces by their facet.
+  std::int64_t plane_key(PlaneTag tag) const {
+    if (tag.kind() != PlaneKind::TetFace) return tag.packed;
+    return PlaneTag::tet_face(domain->face_facet(static_cast<int>(tag.id()))).packed;
   }
 };
 
@@ -125,7 +119,7 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
     for (int f = 0; f < piece.face_count(); ++f) {
       const PlaneTag tag = piece.face_tag(f);
       if (tag.kind() == PlaneKind::TetFace && !voi.domain->face_on_boundary(static_cast<int>(tag.id()))) continue;
-      auto& e = edges[tag.packed];
+      auto& e = edges[voi.plane_key(tag)];
       const int* loop = piece.face_begin(f);
       const int n = piece.face_size(f);
       for (int k = 0; k < n; ++k) {
@@ -199,10 +193,15 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds) {
     if (c < 0) continue;
     const CellPolygons& cp = cells[i];
     for (const Polygon& poly : cp.polygon) {
-      int nb = -1;
+      int nb = -1, plane = -1, label = -1;
       if (poly.tag.kind() == PlaneKind::Bisector) {
         nb = cell_of[poly.tag.id()];
         if (nb < c) continue;  // emitted by the neighbour, or the neighbour vanished
+      } else {
+        plane = static_cast<int>(poly.tag.id());
+        label = !region.domain ? 0
+                : poly.tag.kind() == PlaneKind::Wall ? region.domain->wall_label(plane)
+                                                     : region.domain->facet_label(plane);
       }
       for (int v : poly.vertex) {
         const auto [it, fresh] = point_of.emplace(cp.key[v], static_cast<int>(mesh.points.size()));
@@ -212,6 +211,8 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds) {
       mesh.face_offset.push_back(static_cast<int>(mesh.face_points.size()));
       mesh.owner.push_back(c);
       mesh.neighbour.push_back(nb);
+      mesh.face_plane.push_back(plane);
+      mesh.face_label.push_back(label);
     }
   }
   return mesh;

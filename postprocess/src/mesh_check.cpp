@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include "cvtmesh/postprocess/cell_geometry.hpp"
+
 namespace cvtmesh {
 
 MeshCheck check_mesh(const PolyMesh& mesh, double expected_volume, double rel_tol) {
@@ -24,17 +26,15 @@ MeshCheck check_mesh(const PolyMesh& mesh, double expected_volume, double rel_to
   r.cell_volume.assign(mesh.cell_count(), 0);
   for (int c = 0; c < mesh.cell_count(); ++c) {
     std::map<std::pair<int, int>, int> edge;  // directed edge -> uses
-    double vol = 0;
-    const Vec3 origin = faces[c].empty() ? Vec3::Zero() : mesh.points[*mesh.face_begin(faces[c][0])];
+    std::vector<char> outward(faces[c].size());
+    for (std::size_t k = 0; k < faces[c].size(); ++k) outward[k] = mesh.owner[faces[c][k]] == c;
+    const double vol = cell_moments(mesh, faces[c], outward).volume;
     for (int f : faces[c]) {
       const bool flip = mesh.owner[f] != c;
       const int n = mesh.face_size(f);
       std::vector<int> loop(mesh.face_begin(f), mesh.face_begin(f) + n);
       if (flip) std::reverse(loop.begin(), loop.end());
       for (int k = 0; k < n; ++k) ++edge[{loop[k], loop[(k + 1) % n]}];
-      for (int k = 1; k + 1 < n; ++k)
-        vol += (mesh.points[loop[0]] - origin)
-                   .dot((mesh.points[loop[k]] - origin).cross(mesh.points[loop[k + 1]] - origin)) / 6.0;
     }
     bool closed = !faces[c].empty();
     for (const auto& [e, uses] : edge) {

@@ -17,7 +17,9 @@
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/solver.hpp"
 #include "cvtmesh/merge/merge.hpp"
+#include "cvtmesh/postprocess/clean_mesh.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
+#include "cvtmesh/postprocess/quality.hpp"
 #include "cvtmesh/postprocess/vtu_writer.hpp"
 
 namespace cvtmesh {
@@ -39,6 +41,10 @@ struct Options {
   std::string preprocess = "seeds";
   double min_volume = 0.1;        ///< drop seeds whose clipped cell keeps less than this of its box cell
   MergeOptions merge;             ///< junction re-optimisation
+  /// Both methods: welding of the sliver faces and tiny edges clipping leaves.
+  /// Off by default: the exact diagram has planar faces orthogonal to the seed
+  /// vectors, which welding gives up for larger smallest faces and edges.
+  CleanOptions clean;
   /// Throws InputError naming the first invalid option.
   void validate() const;
 };
@@ -61,6 +67,8 @@ struct Report {
   std::string status;  ///< converged, max_iterations, line_search_failed
   Statistics grad_norm, shape_ratio;
   std::vector<IterationRecord> history;
+  std::vector<QualityStat> quality;  ///< finite-volume quality (see quality.hpp)
+  CleanReport cleaning;
   // Hierarchical method only:
   int leaves = 0, merges = 0, junction_seeds = 0, removed_seeds = 0, bounding_box_seeds = 0;
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< split, leaves, merges, postprocess
@@ -69,7 +77,8 @@ struct Report {
 struct Result {
   PolyMesh mesh;
   std::vector<Vec3> seeds;          ///< N optimised seeds
-  std::vector<CellArray> cell_data; ///< seed_id, region, volume, energy, shape_ratio, grad_norm
+  /// seed_id, region, volume, energy, shape_ratio, grad_norm, then the quality measures
+  std::vector<CellArray> cell_data;
   Report report;
 };
 

@@ -11,15 +11,22 @@
 
 namespace cvtmesh {
 
+/// A boundary triangle of the input (its three point indices) and its label.
+struct SurfaceLabel {
+  std::array<int, 3> triangle;
+  int label;
+};
+
 class Domain {
  public:
   /// Validates and indexes a tetrahedral mesh. Throws InputError naming
   /// `source` and the offending element for: indices out of range, inverted or
   /// degenerate tetrahedra, faces shared by more than two tetrahedra or by two
   /// on the same side, a boundary that is not a closed edge-manifold surface.
-  /// tets: #T by 4 point indices; region: #T material ids (empty = all 0).
+  /// tets: #T by 4 point indices; region: #T material ids (empty = all 0);
+  /// surface_labels: boundary triangles (any orientation) with their label.
   Domain(std::string source, std::vector<Vec3> points, std::vector<std::array<int, 4>> tets,
-         std::vector<int> region = {});
+         std::vector<int> region = {}, const std::vector<SurfaceLabel>& surface_labels = {});
 
   const std::string& source() const { return source_; }
   const std::vector<Vec3>& points() const { return point_; }
@@ -34,16 +41,28 @@ class Domain {
   /// Boundary triangles, oriented outwards, with their global face id.
   const std::vector<std::array<int, 3>>& boundary_triangles() const { return boundary_tri_; }
   const std::vector<int>& boundary_face_ids() const { return boundary_face_id_; }
+  /// Boundary triangles grouped into planar facets: edge-adjacent coplanar
+  /// triangles with the same surface label share one facet. -1 for inner faces.
+  int face_facet(int f) const { return face_facet_[f]; }
+  int facet_count() const { return facet_count_; }
+  int facet_label(int k) const { return facet_label_[k]; }
+  /// The surface label of each boundary triangle (0 where the input gave none).
+  const std::vector<int>& boundary_labels() const { return boundary_label_; }
+  /// An edge between two boundary triangles of different facets.
+  bool is_crease(int a, int b) const;
+  /// A boundary point on a crease (a corner of a facet's outline).
+  bool is_crease_point(int v) const { return crease_point_[v]; }
 
   const Box& bounding_box() const { return bbox_; }
   double volume() const { return volume_; }
   double diagonal() const { return bbox_.diagonal(); }
 
-  /// True when the VOI is a convex polytope with few walls: cells are then
-  /// clipped by its walls directly. `hull()` is that polytope, faces tagged wall(j).
+  /// True when the VOI is a convex polytope with few walls, each carrying one
+  /// surface label: cells are then clipped by its walls directly. `hull()` is that polytope, faces tagged wall(j).
   bool is_convex() const { return !wall_.empty(); }
   const std::vector<Plane>& walls() const { return wall_; }
   const ConvexCell& hull() const { return hull_; }
+  int wall_label(int j) const { return wall_label_[j]; }
 
   /// Index of a tetrahedron containing y (within a relative tolerance), or -1.
   int locate(const Vec3& y) const;
@@ -53,6 +72,7 @@ class Domain {
  private:
   void validate_and_index();
   void find_walls();
+  void find_facets(const std::vector<SurfaceLabel>& surface_labels);
 
   std::string source_;
   std::vector<Vec3> point_;
@@ -63,6 +83,13 @@ class Domain {
   std::vector<char> face_boundary_;
   std::vector<std::array<int, 3>> boundary_tri_;
   std::vector<int> boundary_face_id_;
+  std::vector<int> boundary_label_;
+  std::vector<int> face_facet_;
+  int facet_count_ = 0;
+  std::vector<int> facet_label_;
+  std::vector<int> wall_label_;
+  std::vector<std::pair<int, int>> crease_edge_;  // sorted pairs, sorted
+  std::vector<char> crease_point_;
   Box bbox_;
   double volume_ = 0;
   std::vector<Plane> wall_;

@@ -15,6 +15,11 @@ struct PolyMesh {
   std::vector<int> face_points;
   std::vector<int> owner;      ///< #faces, cell index
   std::vector<int> neighbour;  ///< #faces, cell index or -1 on the boundary
+  /// #faces: for boundary faces, the VOI plane they lie on (a wall of a convex
+  /// VOI or box, or a planar facet of a general VOI); -1 for internal faces.
+  std::vector<int> face_plane;
+  /// #faces: for boundary faces, the VOI's surface label (0 when unlabelled); -1 inside.
+  std::vector<int> face_label;
   std::vector<int> cell_seed;  ///< #cells: the seed each cell belongs to
   std::vector<int> cell_region;  ///< #cells: the VOI region id (0 without one)
 

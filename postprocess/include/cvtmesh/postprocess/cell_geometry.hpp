@@ -1,0 +1,28 @@
+// Areas, centroids and moments of the faces and cells of a PolyMesh. A face
+// is fanned into triangles from the mean of its points, as finite-volume codes
+// do (OpenFOAM's primitiveMesh), so that slightly warped faces have the same
+// geometry on both sides; cells are split into tetrahedra from those fans.
+#pragma once
+#include <vector>
+
+#include "cvtmesh/postprocess/polymesh.hpp"
+
+namespace cvtmesh {
+
+/// The area vector of a point loop (length = area, direction = normal by the right-hand rule).
+Vec3 loop_area(const std::vector<Vec3>& points, const int* loop, int n);
+/// The area-weighted centroid of a point loop.
+Vec3 loop_centroid(const std::vector<Vec3>& points, const int* loop, int n);
+
+struct CellMoments {
+  double volume = 0;
+  Vec3 centroid = Vec3::Zero();
+  double second_moment = 0;  ///< int |y - centroid|^2 dy
+};
+
+/// faces: the cell's faces; outward[k]: whether faces[k]'s loop is oriented out of the cell.
+CellMoments cell_moments(const PolyMesh& mesh, const std::vector<int>& faces, const std::vector<char>& outward);
+/// The moments of every cell.
+std::vector<CellMoments> all_cell_moments(const PolyMesh& mesh);
+
+}  // namespace cvtmesh

@@ -1,0 +1,157 @@
+#include "cvtmesh/postprocess/quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cvtmesh/engine/parallel.hpp"
+#include "cvtmesh/postprocess/cell_geometry.hpp"
+
+namespace cvtmesh {
+
+namespace {
+
+constexpr double kTiny = 1e-300;
+
+double degrees_between(const Vec3& a, const Vec3& b) {
+  const double c = a.dot(b) / (a.norm() * b.norm() + kTiny);
+  return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+struct Accumulator {
+  std::string name;
+  double sum = 0, min = HUGE_VAL, max = -HUGE_VAL;
+  long count = 0;
+  void add(double v) {
+    sum += v;
+    min = std::min(min, v);
+    max = std::max(max, v);
+    ++count;
+  }
+  QualityStat stat() const {
+    if (count == 0) return {name, 0, 0, 0};
+    return {name, sum / count, min, max};
+  }
+};
+
+// checkMesh's skewness (OpenFOAM primitiveMeshTools::faceSkewness and
+// boundaryFaceSkewness): the distance from the face centre to where the line
+// between the cell centres crosses the face, over the face's extent that way.
+double skewness(const PolyMesh& mesh, int f, const Vec3& fc, const Vec3& area, const Vec3& own, const Vec3* nei) {
+  const Vec3 cpf = fc - own;
+  Vec3 d;
+  double floor;
+  if (nei) {
+    d = *nei - own;
+    floor = 0.2 * d.norm();
+  } else {
+    const Vec3 n = area / (area.norm() + kTiny);
+    d = n * n.dot(cpf);
+    floor = 0.4 * d.norm();
+  }
+  const Vec3 sv = cpf - (area.dot(cpf) / (area.dot(d) + 1e-150)) * d;
+  const Vec3 dir = sv / (sv.norm() + 1e-150);
+  double extent = floor + 1e-150;
+  for (int k = 0; k < mesh.face_size(f); ++k) extent = std::max(extent, std::abs(dir.dot(mesh.points[mesh.face_begin(f)[k]] - fc)));
+  return sv.norm() / extent;
+}
+
+}  // namespace
+
+Quality assess_quality(const PolyMesh& mesh, const std::vector<Vec3>& seeds) {
+  const int nc = mesh.cell_count(), nf = mesh.face_count();
+  const auto moments = all_cell_moments(mesh);
+  std::vector<double> size(nc);
+  for (int c = 0; c < nc; ++c) size[c] = std::cbrt(std::max(moments[c].volume, 0.0));
+
+  // Per face, in parallel; the statistics are summed in face order (deterministic).
+  struct FaceQ {
+    double nonortho_seed = 0, nonortho = 0, skew = 0, planarity = 0, ratio = 1, area = 0, edge = HUGE_VAL;
+  };
+  std::vector<FaceQ> fq(nf);
+  parallel_for(nf, [&](std::size_t fi) {
+    const int f = static_cast<int>(fi);
+    const int* loop = mesh.face_begin(f);
+    const int n = mesh.face_size(f);
+    const Vec3 area = loop_area(mesh.points, loop, n);
+    const Vec3 fc = loop_centroid(mesh.points, loop, n);
+    FaceQ& q = fq[f];
+    q.area = area.norm();
+    const Vec3 normal = area / (q.area + kTiny);
+    double diameter = 0;
+    for (int k = 0; k < n; ++k) {
+      if (n > 3) q.planarity = std::max(q.planarity, std::abs(normal.dot(mesh.points[loop[k]] - fc)));
+      q.edge = std::min(q.edge, (mesh.points[loop[(k + 1) % n]] - mesh.points[loop[k]]).norm());
+      for (int j = 0; j < k; ++j) diameter = std::max(diameter, (mesh.points[loop[j]] - mesh.points[loop[k]]).norm());
+    }
+    q.planarity /= diameter + kTiny;
+    const int o = mesh.owner[f], nb = mesh.neighbour[f];
+    if (nb >= 0) {
+      const Vec3& co = moments[o].centroid;
+      const Vec3& cn = moments[nb].centroid;
+      q.nonortho = degrees_between(cn - co, area);
+      if (!seeds.empty()) q.nonortho_seed = degrees_between(seeds[mesh.cell_seed[nb]] - seeds[mesh.cell_seed[o]], area);
+      q.skew = skewness(mesh, f, fc, area, co, &cn);
+      const double vo = moments[o].volume, vn = moments[nb].volume;
+      q.ratio = std::max(vo, vn) / (std::min(vo, vn) + kTiny);
+    } else {
+      q.skew = skewness(mesh, f, fc, area, moments[o].centroid, nullptr);
+    }
+  });
+
+  const auto cell_faces = mesh.cell_faces();
+  std::vector<double> c_nonortho_seed(nc, 0), c_nonortho(nc, 0), c_skew(nc, 0), c_planar(nc, 0), c_ratio(nc, 1),
+      c_faces(nc), c_g(nc), c_area(nc, HUGE_VAL), c_edge(nc, HUGE_VAL);
+  for (int c = 0; c < nc; ++c) {
+    c_faces[c] = static_cast<double>(cell_faces[c].size());
+    const double v = moments[c].volume;
+    c_g[c] = v > 0 ? moments[c].second_moment / (3.0 * std::pow(v, 5.0 / 3.0)) : 0;
+    for (int f : cell_faces[c]) {
+      const FaceQ& q = fq[f];
+      c_nonortho_seed[c] = std::max(c_nonortho_seed[c], q.nonortho_seed);
+      c_nonortho[c] = std::max(c_nonortho[c], q.nonortho);
+      c_skew[c] = std::max(c_skew[c], q.skew);
+      c_planar[c] = std::max(c_planar[c], q.planarity);
+      c_ratio[c] = std::max(c_ratio[c], q.ratio);
+      c_area[c] = std::min(c_area[c], q.area);
+      c_edge[c] = std::min(c_edge[c], q.edge);
+    }
+    c_area[c] /= size[c] * size[c] + kTiny;
+    c_edge[c] /= size[c] + kTiny;
+  }
+
+  Accumulator a_seed{"non_orthogonality"}, a_nonortho{"non_orthogonality_centres"}, a_skew{"skewness"},
+      a_planar{"planarity"}, a_ratio{"volume_ratio"}, a_faces{"faces_per_cell"}, a_g{"G"},
+      a_area{"min_face_area"}, a_edge{"min_edge_length"};
+  for (int f = 0; f < nf; ++f) {
+    const FaceQ& q = fq[f];
+    if (mesh.neighbour[f] >= 0) {
+      if (!seeds.empty()) a_seed.add(q.nonortho_seed);
+      a_nonortho.add(q.nonortho);
+      a_ratio.add(q.ratio);
+    }
+    a_skew.add(q.skew);
+    a_planar.add(q.planarity);
+  }
+  for (int c = 0; c < nc; ++c) {
+    a_faces.add(c_faces[c]);
+    a_g.add(c_g[c]);
+    a_area.add(c_area[c]);
+    a_edge.add(c_edge[c]);
+  }
+  Quality out;
+  if (!seeds.empty()) out.stats.push_back(a_seed.stat());
+  for (const Accumulator* a : {&a_nonortho, &a_skew, &a_planar, &a_ratio, &a_faces, &a_g, &a_area, &a_edge})
+    out.stats.push_back(a->stat());
+  if (!seeds.empty()) out.cell_data.push_back({"non_orthogonality", std::move(c_nonortho_seed)});
+  out.cell_data.push_back({"non_orthogonality_centres", std::move(c_nonortho)});
+  out.cell_data.push_back({"skewness", std::move(c_skew)});
+  out.cell_data.push_back({"planarity", std::move(c_planar)});
+  out.cell_data.push_back({"volume_ratio", std::move(c_ratio)});
+  out.cell_data.push_back({"faces_per_cell", std::move(c_faces)});
+  out.cell_data.push_back({"G", std::move(c_g)});
+  out.cell_data.push_back({"min_face_area", std::move(c_area)});
+  out.cell_data.push_back({"min_edge_length", std::move(c_edge)});
+  return out;
+}
+
+}  // namespace cvtmesh
