@@ -28,6 +28,7 @@ struct RunArgs {
   std::string preprocess = "seeds";
   double min_volume = 0.1;
   bool no_reopt = false;
+  bool openfoam_binary = false;
   double sliver_face = CleanOptions{}.sliver_face, tiny_edge = CleanOptions{}.tiny_edge,
          max_shift = CleanOptions{}.max_shift;
 };
@@ -84,7 +85,7 @@ int run(RunArgs a, const CLI::App& cmd) {
     };
   const Result res = mesh(domain, field, opt);
   if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data);
-  if (!a.openfoam.empty()) write_openfoam(a.openfoam, res.mesh);
+  if (!a.openfoam.empty()) write_openfoam(a.openfoam, res.mesh, a.openfoam_binary);
   if (!a.report.empty()) write_text(a.report, report_json(res.report));
   if (!a.seeds_out.empty()) write_points(a.seeds_out, res.seeds);
   const Report& r = res.report;
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--descent", ra.descent, "lbfgs | steepest")->capture_default_str();
   run_cmd->add_option("--out", ra.out, "the mesh (VTU); empty to skip")->capture_default_str();
   run_cmd->add_option("--openfoam", ra.openfoam, "an OpenFOAM case directory (constant/polyMesh, system/)");
+  run_cmd->add_flag("--openfoam-binary", ra.openfoam_binary, "write the OpenFOAM case in binary format");
   run_cmd->add_option("--report", ra.report, "a JSON report");
   run_cmd->add_option("--seeds-out", ra.seeds_out, "the optimised seeds, one 'x y z' per line");
   run_cmd->add_option("--seeds-in", ra.seeds_in, "initial seeds instead of sampling");

@@ -62,3 +62,9 @@ add_test(NAME quality_matches_checkMesh_welded
                  ${CMAKE_CURRENT_BINARY_DIR}/quality_torus_welded --domain torus --field radial --p 4 --seeds 400
                  --max-iter 10 --lloyd-iter 10 --sliver-face 0.005 --tiny-edge 0.02)
 set_tests_properties(quality_matches_checkMesh quality_matches_checkMesh_welded PROPERTIES TIMEOUT 300)
+
+# Named Gmsh surfaces become OpenFOAM patches; the binary case passes checkMesh.
+add_test(NAME checkMesh_patches_binary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam_patches.sh $<TARGET_FILE:cvtmesh>
+                 ${CMAKE_CURRENT_BINARY_DIR}/foam_patches)
+set_tests_properties(checkMesh_patches_binary PROPERTIES TIMEOUT 300)

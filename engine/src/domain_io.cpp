@@ -6,79 +6,11 @@
 
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/error.hpp"
+#include "text_tokens.hpp"
 
 namespace cvtmesh {
 
 namespace {
-
-// Whitespace tokens of a text file with their line numbers; '#' starts a comment.
-class Tokens {
- public:
-  explicit Tokens(const std::string& path) : path_(path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open file");
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-      std::istringstream words(line);
-      std::string w;
-      while (words >> w) tok_.push_back({w, number});
-    }
-    if (tok_.empty()) throw InputError(path + ": file is empty");
-  }
-  bool done() const { return pos_ >= tok_.size(); }
-  int line() const { return done() ? (tok_.empty() ? 0 : tok_.back().line) : tok_[pos_].line; }
-  [[noreturn]] void fail(const std::string& expected) const {
-    throw InputError(path_ + ":" + std::to_string(line()) + ": expected " + expected +
-                     (done() ? " but the file ended" : " but found '" + tok_[pos_].text + "'"));
-  }
-  const std::string& peek() const {
-    static const std::string none;
-    return done() ? none : tok_[pos_].text;
-  }
-  std::string word(const std::string& what) {
-    if (done()) fail(what);
-    return tok_[pos_++].text;
-  }
-  long integer(const std::string& what) {
-    if (done()) fail(what);
-    const std::string& t = tok_[pos_].text;
-    char* end = nullptr;
-    errno = 0;
-    const long v = std::strtol(t.c_str(), &end, 10);
-    if (end == t.c_str() || *end != '\0' || errno == ERANGE) fail(what);
-    ++pos_;
-    return v;
-  }
-  double real(const std::string& what) {
-    if (done()) fail(what);
-    const std::string& t = tok_[pos_].text;
-    char* end = nullptr;
-    const double v = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0' || !std::isfinite(v)) fail(what);
-    ++pos_;
-    return v;
-  }
-  long count(const std::string& what, long max = 100000000) {
-    const int at = line();
-    const long n = integer(what);
-    if (n < 0 || n > max)
-      throw InputError(path_ + ":" + std::to_string(at) + ": " + what + " " + std::to_string(n) +
-                       " is out of range");
-    return n;
-  }
-
- private:
-  struct Tok {
-    std::string text;
-    int line;
-  };
-  std::string path_;
-  std::vector<Tok> tok_;
-  std::size_t pos_ = 0;
-};
 
 std::string strip_extension(const std::string& path) {
   const auto dot = path.find_last_of('.');
@@ -165,6 +97,7 @@ Domain read_medit(const std::string& path) {
   std::vector<Vec3> pts;
   std::vector<std::array<int, 4>> tets;
   std::vector<int> region;
+  std::vector<SurfaceLabel> labels;
   bool have_vertices = false;
   while (!in.done()) {
     const std::string key = in.word("a section keyword");
@@ -197,10 +130,27 @@ Domain read_medit(const std::string& path) {
         }
         region[t] = static_cast<int>(in.integer("a tetrahedron reference"));
       }
-    } else if (key == "Triangles" || key == "Edges" || key == "Corners" || key == "Ridges" ||
-               key == "RequiredVertices") {
-      // Surface data is recomputed from the tetrahedra; skip it, checking its shape.
-      const int per = key == "Triangles" ? 4 : key == "Edges" ? 3 : 1;
+    } else if (key == "Triangles") {
+      // Boundary triangles carry the surface labels; the surface itself is
+      // recomputed from the tetrahedra.
+      if (!have_vertices) in.fail("a Vertices section before Triangles");
+      const long n = in.count("the number of triangles");
+      for (long t = 0; t < n; ++t) {
+        SurfaceLabel s;
+        for (int k = 0; k < 3; ++k) {
+          const int at = in.line();
+          const long v = in.integer("a vertex index");
+          if (v < 1 || v > static_cast<long>(pts.size()))
+            throw InputError(path + ":" + std::to_string(at) + ": vertex index " + std::to_string(v) +
+                             " is out of range 1.." + std::to_string(pts.size()));
+          s.triangle[k] = static_cast<int>(v - 1);
+        }
+        s.label = static_cast<int>(in.integer("a triangle reference"));
+        labels.push_back(s);
+      }
+    } else if (key == "Edges" || key == "Corners" || key == "Ridges" || key == "RequiredVertices") {
+      // Skipped, checking its shape.
+      const int per = key == "Edges" ? 3 : 1;
       const long n = in.count("the number of " + key);
       for (long i = 0; i < n * per; ++i) in.integer("an integer of the " + key + " section");
     } else if (key == "End") {
@@ -210,7 +160,7 @@ Domain read_medit(const std::string& path) {
     }
   }
   if (tets.empty()) throw InputError(path + ": no Tetrahedra section");
-  return Domain(path, std::move(pts), std::move(tets), std::move(region));
+  return Domain(path, std::move(pts), std::move(tets), std::move(region), labels);
 }
 
 Domain load_domain(const std::string& spec) {

@@ -1,5 +1,6 @@
 // Gmsh .msh reader, ASCII versions 2.2 and 4.1: tetrahedra (element type 4)
-// and their physical tags (as region ids); other elements are skipped.
+// and their physical tags (as region ids), triangles (type 2) and theirs (as
+// surface labels, named by $PhysicalNames); other elements are skipped.
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -70,7 +71,10 @@ Domain read_gmsh(const std::string& path) {
   std::vector<Vec3> pts;
   std::vector<std::array<long, 4>> tet_tags;
   std::vector<int> region;
-  std::map<int, int> volume_physical;  // 4.1: volume entity -> first physical tag
+  std::map<int, int> volume_physical, surface_physical;  // 4.1: entity -> first physical tag
+  std::vector<SurfaceLabel> labels;
+  std::vector<std::array<long, 3>> tri_tags;
+  std::map<int, std::string> names;
   if (!in.next(line)) throw InputError(path + ": file is empty");
   do {
     if (line == "$MeshFormat") {
@@ -81,12 +85,14 @@ Domain read_gmsh(const std::string& path) {
       if (in.require("$EndMeshFormat") != "$EndMeshFormat") in.fail("$EndMeshFormat");
     } else if (line == "$Entities" && version >= 4) {
       const auto n = in.numbers<long>(in.require("entity counts"), "four entity counts", 4);
-      for (long k = 0; k < n[0] + n[1] + n[2]; ++k) in.require("an entity");
-      for (long k = 0; k < n[3]; ++k) {
-        const auto v = in.numbers<double>(in.require("a volume entity"), "a volume entity", 8);
-        const long nphys = std::lround(v[7]);
-        if (nphys > 0 && static_cast<long>(v.size()) > 8) volume_physical[static_cast<int>(v[0])] = static_cast<int>(v[8]);
-      }
+      for (long k = 0; k < n[0] + n[1]; ++k) in.require("an entity");
+      for (int dim = 2; dim <= 3; ++dim)
+        for (long k = 0; k < n[dim]; ++k) {
+          const auto v = in.numbers<double>(in.require("an entity"), dim == 2 ? "a surface entity" : "a volume entity", 8);
+          const long nphys = std::lround(v[7]);
+          if (nphys > 0 && static_cast<long>(v.size()) > 8)
+            (dim == 2 ? surface_physical : volume_physical)[static_cast<int>(v[0])] = static_cast<int>(v[8]);
+        }
       if (in.require("$EndEntities") != "$EndEntities") in.fail("$EndEntities");
     } else if (line == "$Nodes") {
       if (version == 0) in.fail("$MeshFormat before $Nodes");
@@ -116,8 +122,13 @@ Domain read_gmsh(const std::string& path) {
         const long n = in.numbers<long>(in.require("the number of elements"), "the number of elements")[0];
         for (long k = 0; k < n; ++k) {
           const auto v = in.numbers<long>(in.require("an element line"), "'tag type ntags tags... nodes...'", 3);
-          if (v[1] != 4) continue;
           const long ntags = v[2];
+          if (v[1] == 2) {
+            if (static_cast<long>(v.size()) != 3 + ntags + 3) in.fail("a triangle with 3 nodes");
+            tri_tags.push_back({v[3 + ntags], v[4 + ntags], v[5 + ntags]});
+            labels.push_back({{0, 0, 0}, ntags > 0 ? static_cast<int>(v[3]) : 0});
+          }
+          if (v[1] != 4) continue;
           if (static_cast<long>(v.size()) != 3 + ntags + 4) in.fail("a tetrahedron with 4 nodes");
           tet_tags.push_back({v[3 + ntags], v[4 + ntags], v[5 + ntags], v[6 + ntags]});
           region.push_back(ntags > 0 ? static_cast<int>(v[3]) : 0);
@@ -128,6 +139,12 @@ Domain read_gmsh(const std::string& path) {
           const auto bh = in.numbers<long>(in.require("an element block header"), "'dim tag type count'", 4);
           for (long k = 0; k < bh[3]; ++k) {
             const auto v = in.numbers<long>(in.require("an element"), "'tag nodes...'", 2);
+            if (bh[0] == 2 && bh[2] == 2) {
+              if (v.size() != 4) in.fail("a triangle with 3 nodes");
+              tri_tags.push_back({v[1], v[2], v[3]});
+              const auto phys = surface_physical.find(static_cast<int>(bh[1]));
+              labels.push_back({{0, 0, 0}, phys != surface_physical.end() ? phys->second : static_cast<int>(bh[1])});
+            }
             if (bh[2] != 4) continue;
             if (v.size() != 5) in.fail("a tetrahedron with 4 nodes");
             tet_tags.push_back({v[1], v[2], v[3], v[4]});
@@ -137,6 +154,17 @@ Domain read_gmsh(const std::string& path) {
         }
       }
       if (in.require("$EndElements") != "$EndElements") in.fail("$EndElements");
+    } else if (line == "$PhysicalNames") {
+      const long n = in.numbers<long>(in.require("the number of physical names"), "the number of physical names")[0];
+      for (long k = 0; k < n; ++k) {
+        const std::string l = in.require("'dim tag \"name\"'");
+        std::istringstream words(l);
+        int dim = 0, tag = 0;
+        const auto q0 = l.find('"'), q1 = l.rfind('"');
+        if (!(words >> dim >> tag) || q0 == std::string::npos || q1 <= q0) in.fail("'dim tag \"name\"'");
+        if (dim == 2) names[tag] = l.substr(q0 + 1, q1 - q0 - 1);
+      }
+      if (in.require("$EndPhysicalNames") != "$EndPhysicalNames") in.fail("$EndPhysicalNames");
     } else if (!line.empty() && line[0] == '$') {
       skip_section(in, line);
     } else {
@@ -154,10 +182,20 @@ Domain read_gmsh(const std::string& path) {
                          std::to_string(tet_tags[t][k]));
       tets[t][k] = it->second;
     }
+  for (std::size_t t = 0; t < tri_tags.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto it = node_index.find(tri_tags[t][k]);
+      if (it == node_index.end())
+        throw InputError(path + ": triangle " + std::to_string(t + 1) + " refers to unknown node " +
+                         std::to_string(tri_tags[t][k]));
+      labels[t].triangle[k] = it->second;
+    }
   // Gmsh orders tetrahedra either way round; orient them positively.
   for (auto& t : tets)
     if (tet_volume(pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]) < 0) std::swap(t[2], t[3]);
-  return Domain(path, std::move(pts), std::move(tets), std::move(region));
+  Domain d(path, std::move(pts), std::move(tets), std::move(region), labels);
+  d.name_labels(std::move(names));
+  return d;
 }
 
 }  // namespace cvtmesh

@@ -173,6 +173,7 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds) {
   });
 
   PolyMesh mesh;
+  if (region.domain) mesh.label_name = region.domain->label_names();
   std::vector<int> cell_of(n, -1);
   for (int i = 0; i < n; ++i)
     if (!cells[i].polygon.empty()) {

@@ -137,6 +137,7 @@ class Welder {
     PolyMesh out;
     out.cell_seed = std::move(mesh_.cell_seed);
     out.cell_region = std::move(mesh_.cell_region);
+    out.label_name = std::move(mesh_.label_name);
     for (int f = 0; f < static_cast<int>(loop_.size()); ++f) {
       if (!alive_[f]) continue;
       for (int p : loop_[f]) {

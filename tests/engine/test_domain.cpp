@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/domain_io.hpp"
@@ -134,4 +135,42 @@ TEST_CASE("malformed Gmsh files name the line") {
                                                           "$EndNodes\n$Elements\n1\n1 4 0 1 2 3 9\n$EndElements\n")),
                     Contains("unknown node 9"));
   CHECK_THROWS_WITH(read_gmsh(write_file("g.msh", head + "$Nodes\n1\n1 0 0 0\n$EndNodes\n")), Contains("no tetrahedra"));
+}
+
+TEST_CASE("Gmsh physical surfaces become named surface labels") {
+  const std::string geo = write_file("labelled.geo",
+                                     "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 1, 1};\n"
+                                     "Physical Volume(1) = {1};\nPhysical Surface(\"inlet\", 3) = {1};\n"
+                                     "Physical Surface(\"sides\", 4) = {2, 3, 4, 5, 6};\n"
+                                     "Mesh.CharacteristicLengthMax = 0.5;\n");
+  for (const char* format : {"msh22", "msh41"}) {
+    const std::string out = "/tmp/cvtmesh_test_labelled_" + std::string(format) + ".msh";
+    REQUIRE(std::system(("gmsh -3 " + geo + " -format " + format + " -o " + out + " > /dev/null 2>&1").c_str()) == 0);
+    const Domain d = load_domain(out);
+    INFO(format);
+    std::map<int, double> area;
+    for (std::size_t i = 0; i < d.boundary_triangles().size(); ++i) {
+      const auto& t = d.boundary_triangles()[i];
+      area[d.boundary_labels()[i]] +=
+          0.5 * (d.points()[t[1]] - d.points()[t[0]]).cross(d.points()[t[2]] - d.points()[t[0]]).norm();
+    }
+    REQUIRE(area.size() == 2);
+    CHECK(area[3] == Approx(1.0).epsilon(1e-12));
+    CHECK(area[4] == Approx(5.0).epsilon(1e-12));
+    CHECK(d.label_names().at(3) == "inlet");
+    CHECK(d.label_names().at(4) == "sides");
+    CHECK(d.is_convex());  // each wall carries one label
+  }
+}
+
+TEST_CASE("Medit triangle references become surface labels") {
+  // One tetrahedron; its face x = 0 (points 1, 3, 4) is labelled 5.
+  const std::string mesh = write_file("tet.mesh",
+                                      "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n"
+                                      "0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 4 0\nTriangles\n1\n1 4 3 5\nEnd\n");
+  const Domain d = read_medit(mesh);
+  int labelled = 0;
+  for (int l : d.boundary_labels()) labelled += l == 5;
+  CHECK(labelled == 1);
+  CHECK(d.facet_count() == 4);
 }

@@ -2,6 +2,7 @@
 // boundary, its faces, and, when it is a convex polytope, its walls.
 #pragma once
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,9 @@ class Domain {
   int facet_label(int k) const { return facet_label_[k]; }
   /// The surface label of each boundary triangle (0 where the input gave none).
   const std::vector<int>& boundary_labels() const { return boundary_label_; }
+  /// Names of surface labels, where the input gave them (Gmsh physical names).
+  const std::map<int, std::string>& label_names() const { return label_name_; }
+  void name_labels(std::map<int, std::string> names) { label_name_ = std::move(names); }
   /// An edge between two boundary triangles of different facets.
   bool is_crease(int a, int b) const;
   /// A boundary point on a crease (a corner of a facet's outline).
@@ -84,6 +88,7 @@ class Domain {
   std::vector<std::array<int, 3>> boundary_tri_;
   std::vector<int> boundary_face_id_;
   std::vector<int> boundary_label_;
+  std::map<int, std::string> label_name_;
   std::vector<int> face_facet_;
   int facet_count_ = 0;
   std::vector<int> facet_label_;

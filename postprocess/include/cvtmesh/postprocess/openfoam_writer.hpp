@@ -13,8 +13,12 @@
 namespace cvtmesh {
 
 /// Writes the case into a temporary directory beside `dir`, then renames it
-/// to `dir` (replacing a previous case there). All boundary faces form one
-/// `walls` patch. Throws std::runtime_error when the directory cannot be written.
-void write_openfoam(const std::string& dir, const PolyMesh& mesh);
+/// to `dir` (replacing a previous case there). Boundary faces form one patch
+/// per surface label, in label order: named as the VOI names the label,
+/// otherwise `walls` for label 0 and `surface<label>` for the others; all of
+/// type wall. `binary`: OpenFOAM's binary format (faceCompactList, 32-bit
+/// labels, 64-bit scalars) instead of ASCII. Throws std::runtime_error when
+/// the directory cannot be written.
+void write_openfoam(const std::string& dir, const PolyMesh& mesh, bool binary = false);
 
 }  // namespace cvtmesh

@@ -1,6 +1,8 @@
 // The final conforming polyhedral mesh: points shared by all cells that meet
 // there, each face stored once with its owner and neighbour cells.
 #pragma once
+#include <map>
+#include <string>
 #include <vector>
 
 #include "cvtmesh/engine/geometry.hpp"
@@ -22,6 +24,7 @@ struct PolyMesh {
   std::vector<int> face_label;
   std::vector<int> cell_seed;  ///< #cells: the seed each cell belongs to
   std::vector<int> cell_region;  ///< #cells: the VOI region id (0 without one)
+  std::map<int, std::string> label_name;  ///< names of surface labels, where the VOI has them
 
   int cell_count() const { return static_cast<int>(cell_seed.size()); }
   int face_count() const { return static_cast<int>(owner.size()); }
