@@ -10,6 +10,7 @@
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/seeds_io.hpp"
+#include "cvtmesh/engine/surface_io.hpp"
 #include "cvtmesh/engine/atomic_file.hpp"
 #include "cvtmesh/postprocess/openfoam_writer.hpp"
 
@@ -19,7 +20,7 @@ using namespace cvtmesh;
 
 struct RunArgs {
   std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs";
-  std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam;
+  std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches;
   int seeds = 1000, p = 2, threads = 0, max_iter = 50, lloyd_iter = 20;
   std::uint64_t seed = 1;
   double tolerance = 1e-3;
@@ -54,7 +55,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   }
   if (a.descent != "lbfgs" && a.descent != "steepest")
     throw InputError("--descent must be lbfgs or steepest (got '" + a.descent + "')");
-  const Domain domain = load_domain(a.domain);
+  const Domain domain = load_domain(a.domain, a.tetgen);
   const Field field = make_field(a.field, domain);
   Options opt;
   opt.method = a.method;
@@ -127,7 +128,10 @@ int main(int argc, char** argv) {
                  ", p=" + std::to_string(c.p) + "): " + c.what;
   run_cmd->add_option("--case", ra.case_name, case_help);
   run_cmd->add_option("--domain", ra.domain,
-                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere-hole | cube20 | file.node/.ele/.mesh/.msh")
+                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere-hole | cube20 | a tetrahedral mesh "
+                      "(.node/.ele, .mesh, .msh, .vtu, .vtk) | a closed surface (.stl, .off, .obj)")
+      ->capture_default_str();
+  run_cmd->add_option("--tetgen", ra.tetgen, "TetGen switches for a surface domain (quality: q, volume bound: a)")
       ->capture_default_str();
   run_cmd->add_option("--field", ra.field, "iso | constant | radial[:cx,cy,cz] | levy | cylinder | periodic")
       ->capture_default_str();

@@ -6,6 +6,8 @@ add_library(cvtmesh_engine
   src/domain.cpp
   src/domain_io.cpp
   src/gmsh_reader.cpp
+  src/surface_io.cpp
+  src/vtk_io.cpp
   src/builtin_domains.cpp
   src/tetgen_adapter.cpp
   src/field.cpp

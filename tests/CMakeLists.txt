@@ -16,6 +16,7 @@ cvtmesh_test(test_engine
   engine/test_convex_cell.cpp
   engine/test_cubature.cpp
   engine/test_domain.cpp
+  engine/test_readers.cpp
   engine/test_rvd.cpp
   engine/test_energy.cpp
   engine/test_solver.cpp)

@@ -6,6 +6,8 @@
 
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/engine/surface_io.hpp"
+#include "cvtmesh/engine/vtk_io.hpp"
 #include "text_tokens.hpp"
 
 namespace cvtmesh {
@@ -163,7 +165,7 @@ Domain read_medit(const std::string& path) {
   return Domain(path, std::move(pts), std::move(tets), std::move(region), labels);
 }
 
-Domain load_domain(const std::string& spec) {
+Domain load_domain(const std::string& spec, const std::string& surface_switches) {
   const std::string name = spec.substr(0, spec.find(':'));
   if (name == "box") {
     const auto v = spec_numbers(spec, 6);
@@ -187,9 +189,12 @@ Domain load_domain(const std::string& spec) {
   if (ends_with(spec, ".node") || ends_with(spec, ".ele")) return read_tetgen(spec);
   if (ends_with(spec, ".mesh")) return read_medit(spec);
   if (ends_with(spec, ".msh")) return read_gmsh(spec);
+  if (ends_with(spec, ".vtu") || ends_with(spec, ".vtk")) return read_vtk(spec);
+  if (ends_with(spec, ".stl") || ends_with(spec, ".off") || ends_with(spec, ".obj"))
+    return tetrahedralize_surface(spec, surface_switches);
   throw InputError("unknown domain '" + spec +
                    "' (expected box[:x0,y0,z0,x1,y1,z1], torus[:R,r], sphere-hole, cube20, "
-                   "or a .node/.ele/.mesh/.msh file)");
+                   "a .node/.ele/.mesh/.msh/.vtu/.vtk file or a .stl/.off/.obj surface)");
 }
 
 }  // namespace cvtmesh

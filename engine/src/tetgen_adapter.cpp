@@ -28,6 +28,11 @@ Domain tetrahedralize(const Surface& surface, const std::string& switches, const
     fc.polygonlist[0].vertexlist = new int[loop.size()];
     for (std::size_t k = 0; k < loop.size(); ++k) fc.polygonlist[0].vertexlist[k] = loop[k];
   }
+  const bool labelled = !surface.label.empty();
+  if (labelled) {
+    in.facetmarkerlist = new int[in.numberoffacets];
+    for (int f = 0; f < in.numberoffacets; ++f) in.facetmarkerlist[f] = surface.label[f];
+  }
   std::vector<char> sw(switches.begin(), switches.end());
   sw.push_back('Q');
   sw.push_back('\0');
@@ -48,7 +53,14 @@ Domain tetrahedralize(const Surface& surface, const std::string& switches, const
     const double v = tet_volume(pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]);
     if (v < 0) std::swap(t[2], t[3]);
   }
-  return Domain(name, std::move(pts), std::move(tets));
+  std::vector<SurfaceLabel> labels;
+  if (labelled && out.trifacemarkerlist)
+    for (int f = 0; f < out.numberoftrifaces; ++f)
+      labels.push_back({{out.trifacelist[3 * f], out.trifacelist[3 * f + 1], out.trifacelist[3 * f + 2]},
+                        out.trifacemarkerlist[f]});
+  Domain d(name, std::move(pts), std::move(tets), {}, labels);
+  d.name_labels(surface.label_name);
+  return d;
 }
 
 }  // namespace cvtmesh

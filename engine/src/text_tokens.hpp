@@ -16,13 +16,14 @@ namespace cvtmesh {
 // '#' starts a comment unless `comments` is false.
 class Tokens {
  public:
-  explicit Tokens(const std::string& path, bool comments = true) : path_(path) {
+  /// skip: lines at the start that are not tokenised.
+  explicit Tokens(const std::string& path, bool comments = true, int skip = 0) : path_(path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open file");
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {
-      ++number;
+      if (++number <= skip) continue;
       if (const auto hash = line.find('#'); comments && hash != std::string::npos) line.resize(hash);
       std::istringstream words(line);
       std::string w;
@@ -36,9 +37,10 @@ class Tokens {
     throw InputError(path_ + ":" + std::to_string(line()) + ": expected " + expected +
                      (done() ? " but the file ended" : " but found '" + tok_[pos_].text + "'"));
   }
-  const std::string& peek() const {
+  /// The token `ahead` places after the current one ("" past the end).
+  const std::string& peek(std::size_t ahead = 0) const {
     static const std::string none;
-    return done() ? none : tok_[pos_].text;
+    return pos_ + ahead >= tok_.size() ? none : tok_[pos_ + ahead].text;
   }
   std::string word(const std::string& what) {
     if (done()) fail(what);

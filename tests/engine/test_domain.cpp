@@ -7,16 +7,14 @@
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/error.hpp"
+#include "support/files.hpp"
 
 using namespace cvtmesh;
 using Catch::Matchers::Contains;
 
+using test::write_file;
+
 namespace {
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = "/tmp/cvtmesh_test_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 const std::vector<Vec3> kUnitTet = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
 }  // namespace
 

@@ -1,4 +1,5 @@
-// Readers of tetrahedral meshes: TetGen .node/.ele, Medit .mesh, Gmsh .msh.
+// Readers of tetrahedral meshes: TetGen .node/.ele, Medit .mesh, Gmsh .msh,
+// VTK .vtu/.vtk.
 // Each rejects a malformed file with InputError "file:line: expected ...".
 #pragma once
 #include <string>
@@ -15,8 +16,9 @@ Domain read_medit(const std::string& path);
 /// Reads a Gmsh .msh file, ASCII version 2.2 or 4.1 (tetrahedra; physical tags become regions).
 Domain read_gmsh(const std::string& path);
 
-/// A built-in spec (box, box:x0,y0,z0,x1,y1,z1, torus, torus:R,r, sphere-hole, cube20)
-/// or a file path (.node, .ele, .mesh, .msh).
-Domain load_domain(const std::string& spec);
+/// A built-in spec (box, box:x0,y0,z0,x1,y1,z1, torus, torus:R,r, sphere-hole, cube20),
+/// a tetrahedral mesh file (.node, .ele, .mesh, .msh, .vtu, .vtk), or a closed
+/// surface (.stl, .off, .obj) tetrahedralised by TetGen with `surface_switches`.
+Domain load_domain(const std::string& spec, const std::string& surface_switches = "pq1.414");
 
 }  // namespace cvtmesh
