@@ -1,6 +1,7 @@
 // cvtmesh: the command line over the C++ API.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -12,7 +13,9 @@
 #include "cvtmesh/engine/seeds_io.hpp"
 #include "cvtmesh/engine/surface_io.hpp"
 #include "cvtmesh/engine/atomic_file.hpp"
+#include "cvtmesh/postprocess/mesh_check.hpp"
 #include "cvtmesh/postprocess/openfoam_writer.hpp"
+#include "cvtmesh/postprocess/polymesh_io.hpp"
 
 namespace {
 
@@ -115,6 +118,61 @@ int energy(const EnergyArgs& a) {
   return 0;
 }
 
+struct CheckArgs {
+  std::string path, report;
+  double volume = -1, tolerance = 1e-8;
+};
+
+// Exit 0 only when the mesh is valid: conforming, closed cells that tile a
+// watertight boundary, convex cells with planar faces (and the volume, if given).
+int check(const CheckArgs& a) {
+  std::vector<std::string> problems;
+  const PolyMesh mesh = read_polymesh(a.path, problems);
+  if (mesh.cell_count() == 0) throw InputError(a.path + ": the mesh has no cells");
+  const MeshCheck closed = check_mesh(mesh, a.volume, 1e-9);
+  const ShapeCheck shape = check_shapes(mesh, a.tolerance);
+  const Quality quality = assess_quality(mesh, {});
+  const int boundary = static_cast<int>(std::count(mesh.neighbour.begin(), mesh.neighbour.end(), -1));
+  std::printf("%s: %d cells, %d faces (%d on the boundary), %zu points\n", a.path.c_str(), mesh.cell_count(),
+              mesh.face_count(), boundary, mesh.points.size());
+  std::printf("volume %.17g%s\n", closed.total_volume,
+              a.volume >= 0 ? (" (expected " + std::to_string(a.volume) + ")").c_str() : "");
+  auto line = [](const char* what, bool ok, const std::string& detail) {
+    std::printf("  %-20s %s%s\n", what, ok ? "yes" : "NO", detail.c_str());
+  };
+  line("conforming", problems.empty(), "");
+  line("closed cells", closed.open_cells == 0 && closed.bad_faces == 0 && closed.inverted_cells == 0,
+       closed.open_cells ? " (" + std::to_string(closed.open_cells) + " open)" : "");
+  line("watertight", shape.open_boundary_edges == 0, "");
+  line("convex cells", shape.non_convex_cells == 0,
+       " (across internal faces; largest excess " + std::to_string(shape.max_concavity) + " cell sizes; " +
+           std::to_string(shape.concave_boundary_cells) + " cells follow a concave boundary)");
+  line("planar faces", shape.warped_faces == 0, " (largest warp " + std::to_string(shape.max_warp) + " cell sizes)");
+  std::printf("quality (mean, min, max):\n");
+  for (const QualityStat& q : quality.stats)
+    std::printf("  %-26s %12.6g %12.6g %12.6g\n", q.name.c_str(), q.mean, q.min, q.max);
+  for (const std::string& p : problems) std::printf("  problem: %s\n", p.c_str());
+  for (const std::string& p : closed.problems) std::printf("  problem: %s\n", p.c_str());
+  for (const std::string& p : shape.problems) std::printf("  problem: %s\n", p.c_str());
+  const bool valid = problems.empty() && closed.valid && shape.non_convex_cells == 0 && shape.warped_faces == 0 &&
+                     shape.open_boundary_edges == 0;
+  if (!a.report.empty()) {
+    std::ostringstream j;
+    j.precision(17);
+    j << "{\n  \"valid\": " << (valid ? "true" : "false") << ",\n  \"cells\": " << mesh.cell_count()
+      << ",\n  \"volume\": " << closed.total_volume << ",\n  \"quality\": {";
+    for (std::size_t k = 0; k < quality.stats.size(); ++k) {
+      const QualityStat& q = quality.stats[k];
+      j << (k ? "," : "") << "\n    \"" << q.name << "\": {\"mean\": " << q.mean << ", \"min\": " << q.min
+        << ", \"max\": " << q.max << "}";
+    }
+    j << "\n  }\n}\n";
+    write_text(a.report, j.str());
+  }
+  std::printf("%s\n", valid ? "valid" : "INVALID");
+  return valid ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -181,6 +239,16 @@ int main(int argc, char** argv) {
   energy_cmd->add_option("--gradient-out", ea.gradient_out, "the gradient, one line per seed");
   energy_cmd->add_option("--threads", ea.threads, "worker threads (0 = all cores)");
 
+  CheckArgs ca;
+  CLI::App* check_cmd = app.add_subcommand(
+      "check", "verify a mesh (VTU or OpenFOAM polyMesh): conformity, closed cells, watertightness, convexity, "
+               "planarity; print its quality. Exit 0 only when valid");
+  check_cmd->add_option("mesh", ca.path, "a .vtu file, or an OpenFOAM case or polyMesh directory")->required();
+  check_cmd->add_option("--volume", ca.volume, "the volume the cells must sum to (relative 1e-9)");
+  check_cmd->add_option("--tolerance", ca.tolerance, "convexity and planarity tolerance, relative to the cell size")
+      ->capture_default_str();
+  check_cmd->add_option("--report", ca.report, "the result as JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -193,6 +261,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return run(ra, *run_cmd);
+    if (*check_cmd) return check(ca);
     return energy(ea);
   } catch (const cvtmesh::InputError& e) {
     std::cerr << "cvtmesh: error: " << e.what() << "\n";

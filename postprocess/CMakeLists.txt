@@ -7,6 +7,7 @@ add_library(cvtmesh_postprocess
   src/cell_geometry.cpp
   src/clean_mesh.cpp
   src/quality.cpp
+  src/polymesh_io.cpp
   src/openfoam_writer.cpp)
 target_include_directories(cvtmesh_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine PRIVATE CGAL::CGAL)

@@ -64,4 +64,61 @@ MeshCheck check_mesh(const PolyMesh& mesh, double expected_volume, double rel_to
   return r;
 }
 
+ShapeCheck check_shapes(const PolyMesh& mesh, double rel_tol) {
+  ShapeCheck r;
+  auto problem = [&](const std::string& s) {
+    if (r.problems.size() < 10) r.problems.push_back(s);
+  };
+  const auto faces = mesh.cell_faces();
+  const auto moments = all_cell_moments(mesh);
+  std::vector<double> face_warp(mesh.face_count(), 0);
+  for (int c = 0; c < mesh.cell_count(); ++c) {
+    const double h = std::cbrt(std::abs(moments[c].volume));
+    std::vector<int> pts;
+    for (int f : faces[c]) pts.insert(pts.end(), mesh.face_begin(f), mesh.face_begin(f) + mesh.face_size(f));
+    std::sort(pts.begin(), pts.end());
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    double concavity = 0, boundary_concavity = 0;
+    for (int f : faces[c]) {
+      Vec3 n = loop_area(mesh.points, mesh.face_begin(f), mesh.face_size(f));
+      if (mesh.owner[f] != c) n = -n;
+      n /= n.norm() + 1e-300;
+      const Vec3 fc = loop_centroid(mesh.points, mesh.face_begin(f), mesh.face_size(f));
+      for (int k = 0; k < mesh.face_size(f); ++k)
+        face_warp[f] = std::max(face_warp[f], std::abs(n.dot(mesh.points[mesh.face_begin(f)[k]] - fc)) / h);
+      double& excess = mesh.neighbour[f] >= 0 ? concavity : boundary_concavity;
+      for (int p : pts) excess = std::max(excess, n.dot(mesh.points[p] - fc) / h);
+    }
+    if (boundary_concavity > rel_tol) ++r.concave_boundary_cells;
+    r.max_concavity = std::max(r.max_concavity, concavity);
+    if (concavity > rel_tol) {
+      ++r.non_convex_cells;
+      problem("cell " + std::to_string(c) + " is not convex (a point " + std::to_string(concavity) +
+              " cell sizes beyond an internal face's plane)");
+    }
+  }
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    r.max_warp = std::max(r.max_warp, face_warp[f]);
+    if (face_warp[f] > rel_tol) {
+      ++r.warped_faces;
+      problem("face " + std::to_string(f) + " is not planar (" + std::to_string(face_warp[f]) + " cell sizes)");
+    }
+  }
+  std::map<std::pair<int, int>, int> edge;  // directed boundary edges
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    if (mesh.neighbour[f] >= 0) continue;
+    const int n = mesh.face_size(f);
+    for (int k = 0; k < n; ++k) ++edge[{mesh.face_begin(f)[k], mesh.face_begin(f)[(k + 1) % n]}];
+  }
+  for (const auto& [e, uses] : edge) {
+    const auto back = edge.find({e.second, e.first});
+    if (uses != 1 || back == edge.end() || back->second != 1) ++r.open_boundary_edges;
+  }
+  if (r.open_boundary_edges > 0)
+    problem(std::to_string(r.open_boundary_edges) +
+            " boundary edges are not shared by two boundary faces: the boundary is not watertight "
+            "(hanging faces or a gap)");
+  return r;
+}
+
 }  // namespace cvtmesh

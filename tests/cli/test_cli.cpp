@@ -1,7 +1,11 @@
 // The command line as a user meets it: exit codes, messages, files.
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <array>
 #include <fstream>
+#include <functional>
+#include <vector>
+#include <algorithm>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -60,10 +64,14 @@ TEST_CASE("the default run writes a VTU that VTK reads back, and a report") {
   const std::string json = slurp(report);
   for (const char* key : {"\"method\"", "\"seeds\"", "\"cells\"", "\"p\"", "\"energy\"", "\"domain_volume\"",
                           "\"cells_volume\"", "\"wall_seconds\"", "\"iterations\"", "\"evaluations\"",
-                          "\"threads\"", "\"grad_norm\"", "\"shape_ratio\"", "\"history\"", "\"mean\"", "\"std\""})
+                          "\"threads\"", "\"grad_norm\"", "\"shape_ratio\"", "\"history\"", "\"mean\"", "\"std\"",
+                          "\"quality\"", "\"non_orthogonality\"", "\"skewness\"", "\"planarity\"",
+                          "\"volume_ratio\"", "\"faces_per_cell\"", "\"G\"", "\"min_face_area\"",
+                          "\"min_edge_length\"", "\"cleaning\""})
     CHECK(json.find(key) != std::string::npos);
   const std::string check = "/usr/bin/python3 " + std::string(CVTMESH_TEST_SCRIPTS) + "/check_vtu.py " + mesh +
-                            " --convex --cells 300 --volume 1 --arrays seed_id,volume,energy,shape_ratio,grad_norm";
+                            " --convex --cells 300 --volume 1 --arrays seed_id,volume,energy,shape_ratio,grad_norm,"
+                            "non_orthogonality,skewness,planarity,volume_ratio,faces_per_cell,G,min_face_area,min_edge_length";
   CHECK(std::system(check.c_str()) == 0);
 }
 
@@ -106,4 +114,118 @@ TEST_CASE("--help documents every option") {
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
                           "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "test5-constant", "BD"})
     CHECK(o.out.find(opt) != std::string::npos);
+}
+
+TEST_CASE("check accepts the meshes run writes (VTU, ASCII and binary OpenFOAM) and exits 0") {
+  const std::string tag = std::to_string(::getpid());
+  const std::string mesh = "/tmp/cvtmesh_cli_check" + tag + ".vtu", foam = "/tmp/cvtmesh_cli_check_foam" + tag,
+                    bin = "/tmp/cvtmesh_cli_check_bin" + tag, report = "/tmp/cvtmesh_cli_check" + tag + ".json";
+  const std::string common = "run --quiet --domain torus --seeds 200 --max-iter 5 ";
+  REQUIRE(run(common + "--out " + mesh + " --openfoam " + foam).code == 0);
+  REQUIRE(run(common + "--out \"\" --openfoam " + bin + " --openfoam-binary").code == 0);
+  for (const std::string& path : {mesh, foam, bin + "/constant/polyMesh"}) {
+    const Outcome o = run("check " + path + " --volume 3.0689409793422278 --report " + report);
+    INFO(path << "\n" << o.out << o.err);
+    CHECK(o.code == 0);
+    CHECK(o.out.find("\nvalid") != std::string::npos);
+    CHECK(o.out.find("skewness") != std::string::npos);
+    CHECK(slurp(report).find("\"valid\": true") != std::string::npos);
+  }
+  // The wrong volume fails; so does a welded mesh, whose faces are no longer planar.
+  CHECK(run("check " + mesh + " --volume 3.0").code == 1);
+  REQUIRE(run(common + "--out " + mesh + " --sliver-face 0.005 --tiny-edge 0.02").code == 0);
+  const Outcome welded = run("check " + mesh);
+  CHECK(welded.code == 1);
+  CHECK(welded.out.find("planar faces         NO") != std::string::npos);
+  CHECK(run("check " + mesh + " --tolerance 0.1").code == 0);
+}
+
+namespace {
+
+// VTU of polyhedra given as face loops (each cell's faces oriented outwards).
+std::string polyhedra_vtu(const std::vector<std::array<double, 3>>& points,
+                          const std::vector<std::vector<std::vector<int>>>& cells) {
+  std::ostringstream s;
+  s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\">\n<UnstructuredGrid>\n"
+    << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << cells.size() << "\">\n<Points>\n"
+    << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const auto& p : points) s << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  s << "</DataArray>\n</Points>\n<Cells>\n";
+  std::ostringstream conn, off, types, faces, faceoff;
+  long nconn = 0, nfaces = 0;
+  for (const auto& cell : cells) {
+    std::vector<int> pts;
+    faces << cell.size() << ' ';
+    ++nfaces;
+    for (const auto& f : cell) {
+      faces << f.size() << ' ';
+      ++nfaces;
+      for (int v : f) {
+        faces << v << ' ';
+        ++nfaces;
+        if (std::find(pts.begin(), pts.end(), v) == pts.end()) pts.push_back(v);
+      }
+    }
+    for (int v : pts) conn << v << ' ';
+    nconn += static_cast<long>(pts.size());
+    off << nconn << ' ';
+    types << "42 ";
+    faceoff << nfaces << ' ';
+  }
+  auto array = [&](const char* name, const std::string& v) {
+    s << "<DataArray type=\"Int64\" Name=\"" << name << "\" format=\"ascii\">\n" << v << "\n</DataArray>\n";
+  };
+  array("connectivity", conn.str());
+  array("offsets", off.str());
+  array("types", types.str());
+  array("faces", faces.str());
+  array("faceoffsets", faceoff.str());
+  s << "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  return s.str();
+}
+
+// The faces of the box [x0,x1] x [y0,y1] x [0,1] over points indexed by pid(x, y, z).
+std::vector<std::vector<int>> box_faces(const std::function<int(int, int, int)>& pid, int x0, int x1, int y0, int y1) {
+  return {{pid(x0, y0, 0), pid(x0, y1, 0), pid(x1, y1, 0), pid(x1, y0, 0)},
+          {pid(x0, y0, 1), pid(x1, y0, 1), pid(x1, y1, 1), pid(x0, y1, 1)},
+          {pid(x0, y0, 0), pid(x1, y0, 0), pid(x1, y0, 1), pid(x0, y0, 1)},
+          {pid(x0, y1, 0), pid(x0, y1, 1), pid(x1, y1, 1), pid(x1, y1, 0)},
+          {pid(x0, y0, 0), pid(x0, y0, 1), pid(x0, y1, 1), pid(x0, y1, 0)},
+          {pid(x1, y0, 0), pid(x1, y1, 0), pid(x1, y1, 1), pid(x1, y0, 1)}};
+}
+
+}  // namespace
+
+TEST_CASE("check finds non-conforming, wrongly oriented and open meshes and exits 1") {
+  // Points of a 3 x 3 x 2 grid (x, y in 0..2, z in 0..1), in half units.
+  std::vector<std::array<double, 3>> pts;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) pts.push_back({0.5 * x, 0.5 * y, 1.0 * z});
+  auto pid = [](int x, int y, int z) { return x + 3 * y + 9 * z; };
+  // Two conforming boxes side by side: valid.
+  const auto left = box_faces(pid, 0, 1, 0, 2), right = box_faces(pid, 1, 2, 0, 2);
+  CHECK(run("check " + write_file("two.vtu", polyhedra_vtu(pts, {left, right}))).code == 0);
+  // The right box split in two along y: the left box's face x = 0.5 meets two
+  // faces, a hanging interface: the boundary is not watertight.
+  const auto low = box_faces(pid, 1, 2, 0, 1), high = box_faces(pid, 1, 2, 1, 2);
+  const Outcome hanging = run("check " + write_file("hanging.vtu", polyhedra_vtu(pts, {left, low, high})));
+  CHECK(hanging.code == 1);
+  CHECK(hanging.out.find("watertight           NO") != std::string::npos);
+  // A face of the right box turned inwards: the shared face has the same orientation in both cells.
+  auto flipped = right;
+  std::reverse(flipped[4].begin(), flipped[4].end());
+  const Outcome wrong = run("check " + write_file("flipped.vtu", polyhedra_vtu(pts, {left, flipped})));
+  CHECK(wrong.code == 1);
+  CHECK(wrong.out.find("same orientation") != std::string::npos);
+  // A missing face: the cell is open.
+  auto open = right;
+  open.pop_back();
+  open.pop_back();
+  CHECK(run("check " + write_file("open.vtu", polyhedra_vtu(pts, {left, open}))).code == 1);
+  // Malformed input is a usage error: exit 2.
+  const Outcome bad = run("check " + write_file("bad.vtu", "<VTKFile type=\"UnstructuredGrid\">\n<Piece NumberOfPoints=\"x\">"));
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("bad.vtu:2: expected NumberOfPoints") != std::string::npos);
+  CHECK(run("check /nonexistent.vtu").code == 2);
 }

@@ -20,4 +20,19 @@ struct MeshCheck {
 /// expected_volume: the VOI's volume (negative to skip that comparison).
 MeshCheck check_mesh(const PolyMesh& mesh, double expected_volume, double rel_tol = 1e-9);
 
+/// The finer checks of `cvtmesh check`, each relative to a cell's size V^(1/3).
+struct ShapeCheck {
+  /// A point beyond the plane of one of its cell's internal faces. (A
+  /// restricted Voronoi cell lies inside every bisector: it is convex across
+  /// its internal faces even where a concave VOI boundary cuts it.)
+  int non_convex_cells = 0;
+  int concave_boundary_cells = 0;  ///< a point beyond one of its boundary faces: the VOI is concave there
+  int warped_faces = 0;       ///< a point off its face's plane
+  int open_boundary_edges = 0;  ///< boundary edges not met once each way by boundary faces
+  double max_concavity = 0, max_warp = 0;
+  std::vector<std::string> problems;
+};
+
+ShapeCheck check_shapes(const PolyMesh& mesh, double rel_tol = 1e-8);
+
 }  // namespace cvtmesh
