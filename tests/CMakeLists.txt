@@ -22,7 +22,7 @@ cvtmesh_test(test_engine
   engine/test_solver.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_postprocess)
-cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp)
+cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp postprocess/test_polymesh_io.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_api)
 cvtmesh_test(test_api api/test_regression.cpp)
@@ -69,3 +69,28 @@ add_test(NAME checkMesh_patches_binary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam_patches.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/foam_patches)
 set_tests_properties(checkMesh_patches_binary PROPERTIES TIMEOUT 300)
+
+# The readers' tests again, with the readers compiled under AddressSanitizer
+# and UBSan: no malformed file may make them read out of bounds.
+option(CVTMESH_ASAN_READERS "Build and run the reader tests under AddressSanitizer" ON)
+if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE)
+  set(src ${PROJECT_SOURCE_DIR})
+  add_executable(test_readers_asan
+    ${src}/engine/src/parallel.cpp ${src}/engine/src/convex_cell.cpp ${src}/engine/src/box_tree.cpp
+    ${src}/engine/src/domain.cpp ${src}/engine/src/domain_io.cpp ${src}/engine/src/gmsh_reader.cpp
+    ${src}/engine/src/surface_io.cpp ${src}/engine/src/vtk_io.cpp ${src}/engine/src/builtin_domains.cpp
+    ${src}/engine/src/tetgen_adapter.cpp
+    ${src}/postprocess/src/polymesh.cpp ${src}/postprocess/src/polymesh_io.cpp ${src}/postprocess/src/cell_geometry.cpp
+    ${src}/postprocess/src/mesh_check.cpp ${src}/postprocess/src/openfoam_writer.cpp
+    engine/test_domain.cpp engine/test_readers.cpp postprocess/test_polymesh_io.cpp main.cpp)
+  target_include_directories(test_readers_asan PRIVATE ${src}/engine/include ${src}/postprocess/include
+                             ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_readers_asan PRIVATE TETLIBRARY CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+  # (-Wno-maybe-uninitialized: GCC 12 misreports std::function inside <regex> at -O1.)
+  target_compile_options(test_readers_asan PRIVATE -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -Wno-maybe-uninitialized
+                         -fno-sanitize-recover=all)
+  target_link_options(test_readers_asan PRIVATE -fsanitize=address,undefined)
+  target_link_libraries(test_readers_asan PRIVATE Catch2::Catch2 Eigen3::Eigen TBB::tbb ${TETGEN_LIBRARY})
+  catch_discover_tests(test_readers_asan TEST_PREFIX "asan: " PROPERTIES TIMEOUT 600)
+endif()

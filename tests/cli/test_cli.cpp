@@ -10,6 +10,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "support/polyhedra_vtu.hpp"
+
 namespace {
 
 struct Outcome {
@@ -140,61 +142,8 @@ TEST_CASE("check accepts the meshes run writes (VTU, ASCII and binary OpenFOAM) 
   CHECK(run("check " + mesh + " --tolerance 0.1").code == 0);
 }
 
-namespace {
-
-// VTU of polyhedra given as face loops (each cell's faces oriented outwards).
-std::string polyhedra_vtu(const std::vector<std::array<double, 3>>& points,
-                          const std::vector<std::vector<std::vector<int>>>& cells) {
-  std::ostringstream s;
-  s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\">\n<UnstructuredGrid>\n"
-    << "<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << cells.size() << "\">\n<Points>\n"
-    << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const auto& p : points) s << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-  s << "</DataArray>\n</Points>\n<Cells>\n";
-  std::ostringstream conn, off, types, faces, faceoff;
-  long nconn = 0, nfaces = 0;
-  for (const auto& cell : cells) {
-    std::vector<int> pts;
-    faces << cell.size() << ' ';
-    ++nfaces;
-    for (const auto& f : cell) {
-      faces << f.size() << ' ';
-      ++nfaces;
-      for (int v : f) {
-        faces << v << ' ';
-        ++nfaces;
-        if (std::find(pts.begin(), pts.end(), v) == pts.end()) pts.push_back(v);
-      }
-    }
-    for (int v : pts) conn << v << ' ';
-    nconn += static_cast<long>(pts.size());
-    off << nconn << ' ';
-    types << "42 ";
-    faceoff << nfaces << ' ';
-  }
-  auto array = [&](const char* name, const std::string& v) {
-    s << "<DataArray type=\"Int64\" Name=\"" << name << "\" format=\"ascii\">\n" << v << "\n</DataArray>\n";
-  };
-  array("connectivity", conn.str());
-  array("offsets", off.str());
-  array("types", types.str());
-  array("faces", faces.str());
-  array("faceoffsets", faceoff.str());
-  s << "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  return s.str();
-}
-
-// The faces of the box [x0,x1] x [y0,y1] x [0,1] over points indexed by pid(x, y, z).
-std::vector<std::vector<int>> box_faces(const std::function<int(int, int, int)>& pid, int x0, int x1, int y0, int y1) {
-  return {{pid(x0, y0, 0), pid(x0, y1, 0), pid(x1, y1, 0), pid(x1, y0, 0)},
-          {pid(x0, y0, 1), pid(x1, y0, 1), pid(x1, y1, 1), pid(x0, y1, 1)},
-          {pid(x0, y0, 0), pid(x1, y0, 0), pid(x1, y0, 1), pid(x0, y0, 1)},
-          {pid(x0, y1, 0), pid(x0, y1, 1), pid(x1, y1, 1), pid(x1, y1, 0)},
-          {pid(x0, y0, 0), pid(x0, y0, 1), pid(x0, y1, 1), pid(x0, y1, 0)},
-          {pid(x1, y0, 0), pid(x1, y1, 0), pid(x1, y1, 1), pid(x1, y0, 1)}};
-}
-
-}  // namespace
+using cvtmesh::test::box_faces;
+using cvtmesh::test::polyhedra_vtu;
 
 TEST_CASE("check finds non-conforming, wrongly oriented and open meshes and exits 1") {
   // Points of a 3 x 3 x 2 grid (x, y in 0..2, z in 0..1), in half units.

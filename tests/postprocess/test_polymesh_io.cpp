@@ -1,0 +1,102 @@
+// Reading polyhedral meshes back: VTU and OpenFOAM polyMesh, well-formed,
+// truncated, damaged and garbage. Also built with AddressSanitizer.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/postprocess/mesh_check.hpp"
+#include "cvtmesh/postprocess/openfoam_writer.hpp"
+#include "cvtmesh/postprocess/polymesh_io.hpp"
+#include "support/files.hpp"
+#include "support/polyhedra_vtu.hpp"
+
+using namespace cvtmesh;
+using test::write_file;
+
+namespace {
+
+// Two unit-height boxes side by side over a 3 x 3 x 2 grid of points.
+std::string two_boxes() {
+  std::vector<std::array<double, 3>> pts;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) pts.push_back({0.5 * x, 0.5 * y, 1.0 * z});
+  auto pid = [](int x, int y, int z) { return x + 3 * y + 9 * z; };
+  return test::polyhedra_vtu(pts, {test::box_faces(pid, 0, 1, 0, 2), test::box_faces(pid, 1, 2, 0, 2)});
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Reading must either succeed or throw InputError: never crash or hang.
+void read_or_reject(const std::string& path) {
+  std::vector<std::string> problems;
+  try {
+    read_polymesh(path, problems);
+  } catch (const InputError&) {
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a VTU of polyhedra is read with its faces matched between cells") {
+  std::vector<std::string> problems;
+  const PolyMesh mesh = read_polymesh(write_file("io_two.vtu", two_boxes()), problems);
+  CHECK(problems.empty());
+  CHECK(mesh.cell_count() == 2);
+  CHECK(mesh.face_count() == 11);
+  CHECK(std::count_if(mesh.neighbour.begin(), mesh.neighbour.end(), [](int n) { return n >= 0; }) == 1);
+  CHECK(check_mesh(mesh, 1.0).valid);
+}
+
+TEST_CASE("OpenFOAM cases, ASCII and binary, are read back as written") {
+  std::vector<std::string> problems;
+  const PolyMesh mesh = read_polymesh(write_file("io_two_foam.vtu", two_boxes()), problems);
+  for (bool binary : {false, true}) {
+    const std::string dir = "/tmp/cvtmesh_test_io_case" + std::to_string(binary);
+    write_openfoam(dir, mesh, binary);
+    const PolyMesh back = read_polymesh(dir, problems);
+    CHECK(problems.empty());
+    CHECK(back.cell_count() == 2);
+    CHECK(back.face_count() == 11);
+    CHECK(back.points == mesh.points);
+    CHECK(check_mesh(back, 1.0).valid);
+    const PolyMesh poly = read_polymesh(dir + "/constant/polyMesh", problems);
+    CHECK(poly.face_count() == 11);
+  }
+}
+
+TEST_CASE("truncated, damaged and garbage meshes are rejected without crashing") {
+  const std::string vtu = two_boxes();
+  for (std::size_t cut = 0; cut < vtu.size(); cut += 37) read_or_reject(write_file("io_cut.vtu", vtu.substr(0, cut)));
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::string damaged = vtu;
+    for (int k = 0; k < 3; ++k) damaged[rng() % damaged.size()] = static_cast<char>("0123456789-< >\"x"[rng() % 16]);
+    read_or_reject(write_file("io_damaged.vtu", damaged));
+  }
+  std::vector<std::string> problems;
+  CHECK_THROWS_AS(read_polymesh(write_file("io_empty.vtu", ""), problems), InputError);
+  CHECK_THROWS_AS(read_polymesh(write_file("io_garbage.vtu", std::string("\x89PNG\r\n\x1a\n\0\0\0", 11)), problems),
+                  InputError);
+  CHECK_THROWS_AS(read_polymesh("/tmp/cvtmesh_test_io_missing.vtu", problems), InputError);
+
+  const PolyMesh mesh = read_polymesh(write_file("io_two_cut.vtu", vtu), problems);
+  for (bool binary : {false, true}) {
+    const std::string dir = "/tmp/cvtmesh_test_io_cutcase" + std::to_string(binary);
+    for (const char* file : {"points", "faces", "owner", "neighbour"}) {
+      write_openfoam(dir, mesh, binary);
+      const std::string path = dir + "/constant/polyMesh/" + file;
+      const std::string whole = slurp(path);
+      for (std::size_t cut = 0; cut < whole.size(); cut += 13) {
+        std::ofstream(path, std::ios::binary) << whole.substr(0, cut);
+        INFO(path << " cut at " << cut);
+        CHECK_THROWS_AS(read_polymesh(dir, problems), InputError);
+      }
+    }
+  }
+}
