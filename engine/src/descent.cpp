@@ -59,6 +59,23 @@ Vector apply_blocks(const std::vector<Mat3>& inv, const Vector& q) {
 
 double gradient_norm(const Vector& g) { return g.norm(); }
 
+// A trust region per seed: no block of the direction is longer than its
+// cell's size V^(1/3) (the mean size for vanished cells), so that with steps
+// alpha <= 2 no seed jumps far beyond its neighbours, out of the region, or
+// off the diagram, where its cell would vanish and nothing would pull it back.
+void clip_to_cells(Vector& d, const Evaluation& ev) {
+  double mean = 0;
+  int counted = 0;
+  for (const auto& c : ev.cell)
+    if (c.volume > 0) mean += std::cbrt(c.volume), ++counted;
+  mean = counted ? mean / counted : HUGE_VAL;
+  for (std::size_t i = 0; i < ev.cell.size(); ++i) {
+    const double r = ev.cell[i].volume > 0 ? std::cbrt(ev.cell[i].volume) : mean;
+    const double len = d.segment<3>(3 * i).norm();
+    if (len > r) d.segment<3>(3 * i) *= r / len;
+  }
+}
+
 // Strong Wolfe line search. phi(alpha) evaluates at x + alpha d and returns the
 // evaluation; the accepted one is returned in `accepted`.
 struct LineSearch {
@@ -67,7 +84,7 @@ struct LineSearch {
   const Vector& d;
   double f0, df0;
   int evaluations = 0;
-  static constexpr double c1 = 1e-4, c2 = 0.9, alpha_max = 16;
+  static constexpr double c1 = 1e-4, c2 = 0.9, alpha_max = 2;  // with clip_to_cells: two cell sizes at most
 
   struct Point {
     double alpha, f, df;
@@ -179,10 +196,12 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, int p,
       r += (alpha[k] - beta) * pairs[k].first;
     }
     Vector d = -r;
+    clip_to_cells(d, ev);
     double df0 = g.dot(d);
     if (!(df0 < 0)) {  // not a descent direction: fall back to the preconditioned gradient
       pairs.clear();
       d = -apply_blocks(h0, g);
+      clip_to_cells(d, ev);
       df0 = g.dot(d);
     }
     LineSearch ls{objective, x, d, ev.energy, df0};

@@ -181,3 +181,20 @@ TEST_CASE("hierarchical meshes with each pre-processing tile the torus") {
     CHECK(r.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
   }
 }
+
+TEST_CASE("no seed is lost on the flat box of Fig. 5: every seed keeps its cell") {
+  // Before the per-seed trust region of the descent, a few leaf seeds jumped
+  // out of their box here, their cells vanished and the mesh had 997 cells.
+  const Domain flat = load_domain("box:0,0,0,1,1,0.125");
+  Options opt;
+  opt.seeds = 1000;
+  opt.solver.p = 4;
+  opt.method = "hierarchical";
+  opt.depth = 1;
+  opt.leaf_seeds = 1;
+  opt.preprocess = "none";
+  const Result r = mesh(flat, make_field("constant", flat), opt);
+  CHECK(r.report.removed_seeds == 0);
+  CHECK(r.report.cells == 1000);
+  CHECK(r.report.valid);
+}
