@@ -28,7 +28,7 @@ struct RunArgs {
   std::uint64_t seed = 1;
   double tolerance = 1e-3;
   bool quiet = false;
-  int depth = 8, leaf_seeds = 1000;
+  int depth = 8, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
   double min_volume = 0.1;
   bool no_reopt = false;
@@ -74,6 +74,8 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.preprocess = a.preprocess;
   opt.min_volume = a.min_volume;
   opt.merge.reoptimise = !a.no_reopt;
+  opt.merge.rounds = a.merge_rounds;
+  opt.merge.max_iterations = a.merge_iter;
   opt.clean.sliver_face = a.sliver_face;
   opt.clean.tiny_edge = a.tiny_edge;
   opt.clean.max_shift = a.max_shift;
@@ -208,6 +210,11 @@ int main(int argc, char** argv) {
                       "when clipped by the VOI")
       ->capture_default_str();
   run_cmd->add_flag("--no-reoptimise", ra.no_reopt, "hierarchical: merge by concatenation only");
+  run_cmd->add_option("--merge-rounds", ra.merge_rounds,
+                      "hierarchical: rounds of junction re-optimisation per merge, each with fresh constraint balls")
+      ->capture_default_str();
+  run_cmd->add_option("--merge-iter", ra.merge_iter, "hierarchical: descent iterations per merge round")
+      ->capture_default_str();
   run_cmd->add_option("--sliver-face", ra.sliver_face,
                       "weld away faces of area below this times V^(2/3) of their cell, e.g. 0.005 (0 = keep all)")
       ->capture_default_str();

@@ -13,45 +13,62 @@ namespace cvtmesh {
 void MergeOptions::validate() const {
   if (!(kappa > 0) || !std::isfinite(kappa)) throw InputError("the merge penalty stiffness must be positive");
   if (max_iterations < 0) throw InputError("merge iterations must be >= 0");
+  if (rounds < 1 || rounds > 100) throw InputError("merge rounds must be in 1..100");
 }
 
-MergeReport merge_children(const Box& parent, int axis, double cut, const Field& field, std::vector<Vec3>& seeds,
-                           const SolverOptions& solver, const MergeOptions& options) {
-  MergeReport report;
+namespace {
+
+// One round: the junction of the current seeds, then the constrained descent.
+bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& energy, std::vector<Vec3>& seeds,
+                      const SolverOptions& solver, const MergeOptions& options, bool first, MergeReport& report) {
   const Junction junction = find_junction(parent, seeds, axis, cut);
-  report.junction_seeds = static_cast<int>(junction.moving.size());
-  report.ring_seeds = static_cast<int>(junction.ring1.size() + junction.ring2.size());
-  if (junction.moving.empty()) return report;
+  if (first) {
+    report.junction_seeds = static_cast<int>(junction.moving.size());
+    report.ring_seeds = static_cast<int>(junction.ring1.size() + junction.ring2.size());
+  }
+  if (junction.moving.empty()) return false;
   const double h = std::cbrt(parent.volume() / seeds.size());
-  const LpEnergy energy(field, solver.p, solver.cubature_margin);
   const RestrictedEnergy restricted(parent, energy, seeds, junction, options.kappa, h);
   std::vector<Vec3> x = restricted.initial();
-  report.energy_before = restricted(x).energy;
-  report.energy_after = report.energy_before;
-  if (!options.reoptimise || options.max_iterations == 0) return report;
+  const double before = restricted(x).energy;
+  if (first) report.energy_before = before;
+  report.energy_after = before;
+  if (!options.reoptimise || options.max_iterations == 0) return false;
   SolverOptions local = solver;
   local.max_iterations = options.max_iterations;
-  double last = report.energy_before;
+  double last = before;
   const StageResult r = descend(x, restricted, solver.p, local, solver.tolerance * h,
                                 [&](const IterationRecord& rec) { last = rec.energy; });
-  report.iterations = r.iterations;
-  report.evaluations = r.evaluations + 1;
+  report.iterations += r.iterations;
+  report.evaluations += r.evaluations + 1;
   report.energy_after = last;
   // The penalty is soft: a seed that ended outside its ball is brought back
   // onto it, so that the Delaunay tetrahedra without a junction seed, and
   // with them every cell beyond V1, stay exactly as they were.
+  bool projected = false;
   for (std::size_t m = 0; m < junction.moving.size(); ++m) {
     const Vec3& x0 = seeds[junction.moving[m]];
     const Vec3 d = x[m] - x0;
-    const double r = junction.ball_radius[m] * (1 - 1e-9);
-    seeds[junction.moving[m]] = d.norm() > r ? Vec3(x0 + d * (r / d.norm())) : x[m];
+    const double radius = junction.ball_radius[m] * (1 - 1e-9);
+    projected |= d.norm() > radius;
+    seeds[junction.moving[m]] = d.norm() > radius ? Vec3(x0 + d * (radius / d.norm())) : x[m];
   }
-  if (!std::equal(x.begin(), x.end(), junction.moving.begin(),
-                  [&](const Vec3& xm, int i) { return xm == seeds[i]; })) {
-    std::vector<Vec3> projected;
-    for (int i : junction.moving) projected.push_back(seeds[i]);
-    report.energy_after = restricted(projected).energy;
+  if (projected) {
+    std::vector<Vec3> moved;
+    for (int i : junction.moving) moved.push_back(seeds[i]);
+    report.energy_after = restricted(moved).energy;
   }
+  return r.iterations > 0;
+}
+
+}  // namespace
+
+MergeReport merge_children(const Box& parent, int axis, double cut, const Field& field, std::vector<Vec3>& seeds,
+                           const SolverOptions& solver, const MergeOptions& options) {
+  MergeReport report;
+  const LpEnergy energy(field, solver.p, solver.cubature_margin);
+  for (int round = 0; round < options.rounds; ++round)
+    if (!reoptimise_round(parent, axis, cut, energy, seeds, solver, options, round == 0, report)) break;
   return report;
 }
 

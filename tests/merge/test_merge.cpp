@@ -4,6 +4,7 @@
 
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/merge/junction.hpp"
@@ -111,7 +112,9 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
   const Junction j = find_junction(box, seeds, 0, 0.5);
   const std::vector<double> before = cell_volumes(box, seeds);
   std::vector<Vec3> merged = seeds;
-  const MergeReport rep = merge_children(box, 0, 0.5, field, merged, solver, MergeOptions{});
+  MergeOptions one_round;
+  one_round.rounds = 1;
+  const MergeReport rep = merge_children(box, 0, 0.5, field, merged, solver, one_round);
   CHECK(rep.junction_seeds == static_cast<int>(j.moving.size()));
   CHECK(rep.energy_after < rep.energy_before);
   const std::vector<double> after = cell_volumes(box, merged);
@@ -127,6 +130,16 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
     CHECK(after[i] == Approx(before[i]).epsilon(1e-12));
   }
   CHECK(moved > 0);
+
+  // Several rounds, each with its own junction: still only cells near the cut change.
+  std::vector<Vec3> rounds = seeds;
+  merge_children(box, 0, 0.5, field, rounds, solver, MergeOptions{});
+  const LpEnergy lp(field, 4);
+  CHECK(evaluate(Region::of_box(box), lp, rounds).energy < evaluate(Region::of_box(box), lp, merged).energy);
+  const std::vector<double> after3 = cell_volumes(box, rounds);
+  const double h = std::cbrt(box.volume() / seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    if (std::abs(seeds[i].x() - 0.5) > 4 * h) CHECK(after3[i] == Approx(before[i]).epsilon(1e-12));
 }
 
 TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {

@@ -11,15 +11,20 @@ namespace cvtmesh {
 struct MergeOptions {
   bool reoptimise = true;  ///< false: concatenation only (the "before" of Tables I-II)
   double kappa = 100;      ///< penalty stiffness outside the constraint balls
-  int max_iterations = 10;
+  int max_iterations = 10;  ///< per round
+  /// Rounds of re-optimisation: each finds the junction and its constraint
+  /// balls anew around the seeds' current places, so that junction seeds can
+  /// travel farther than one ball (often a small fraction of the spacing in a
+  /// near-regular CVT) while every round keeps the cells beyond V1 unchanged.
+  int rounds = 3;
   void validate() const;   ///< throws InputError
 };
 
 struct MergeReport {
-  int junction_seeds = 0;
+  int junction_seeds = 0;      ///< |V-bar| of the first round
   int ring_seeds = 0;          ///< |V1| + |V2|
-  double energy_before = 0;    ///< f_restrict at the concatenated seeds
-  double energy_after = 0;
+  double energy_before = 0;    ///< f_restrict at the concatenated seeds (first round)
+  double energy_after = 0;     ///< f_restrict after the last round (its own junction)
   int iterations = 0, evaluations = 0;
 };
 
