@@ -48,7 +48,7 @@ nlohmann::json flatbox(const Args& args) {
   // Traces of the cut: junction seeds' gradient norms against the others'.
   const LpEnergy energy(field, p);
   const Evaluation ev = evaluate(Region::voi(box), energy, after.seeds);
-  const KdTree tree = split(box.bounding_box(), field, n, SplitOptions{1, 1, 2000, 1e-3, 1});
+  const KdTree tree = split(box.bounding_box(), field, n, SplitOptions{1, 1, 2000, 1e-3, 1, p});
   const Junction j = find_junction(box.bounding_box(), after.seeds, tree.node[0].axis, tree.node[0].cut);
   std::vector<char> at_junction(after.seeds.size(), 0);
   for (int i : j.moving) at_junction[i] = 1;

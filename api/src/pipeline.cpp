@@ -28,9 +28,12 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   const Box box = domain.bounding_box();
   int total = options.seeds;
   if (options.preprocess == "seeds") {  // IV-D3 (b): fill the box outside the VOI too
-    const double in_box = vegas_integrate(box, [&](const Vec3& y) { return field.density(y); }, 20000,
+    // With the optimal seed density as the weight (see kdtree.hpp), so that the
+    // box outside the VOI is filled as densely as the optimum would fill it.
+    const int p = options.solver.p;
+    const double in_box = vegas_integrate(box, [&](const Vec3& y) { return seed_density(field, y, p); }, 20000,
                                           options.random_seed).value;
-    total = static_cast<int>(std::floor(options.seeds * in_box / integrate_density(field, domain)));
+    total = static_cast<int>(std::floor(options.seeds * in_box / integrate_seed_density(field, domain, p)));
     total = std::max(total, options.seeds);
   }
   // IV-D3 (a): a density that falls off away from the VOI keeps seeds near it.
@@ -40,6 +43,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   h.split.max_depth = options.depth;
   h.split.leaf_seeds = options.leaf_seeds;
   h.split.seed = options.random_seed;
+  h.split.p = options.solver.p;
   h.solver = options.solver;
   h.merge = options.merge;
   h.seed = options.random_seed;

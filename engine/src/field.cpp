@@ -144,7 +144,11 @@ Field make_field(const std::string& spec, const Domain& domain) {
                    "' (expected iso, constant, radial[:cx,cy,cz], levy, cylinder, periodic)");
 }
 
-double integrate_density(const Field& field, const Domain& domain) {
+double seed_density(const Field& field, const Vec3& y, int p) {
+  return std::pow(std::abs(field.sample(y, p).M.determinant()), static_cast<double>(p) / (p + 3));
+}
+
+double integrate_seed_density(const Field& field, const Domain& domain, int p) {
   const SimplexRule rule = grundmann_moeller(3, 3);
   double total = 0;
   for (std::size_t t = 0; t < domain.tets().size(); ++t) {
@@ -152,7 +156,7 @@ double integrate_density(const Field& field, const Domain& domain) {
     double sum = 0;
     for (std::size_t q = 0; q < rule.weight.size(); ++q) {
       const auto& l = rule.barycentric[q];
-      sum += rule.weight[q] * field.density(l[0] * c[0] + l[1] * c[1] + l[2] * c[2] + l[3] * c[3]);
+      sum += rule.weight[q] * seed_density(field, l[0] * c[0] + l[1] * c[1] + l[2] * c[2] + l[3] * c[3], p);
     }
     total += sum * tet_volume(c[0], c[1], c[2], c[3]);
   }

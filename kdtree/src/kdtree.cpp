@@ -19,6 +19,7 @@ void SplitOptions::validate() const {
   if (max_depth < 0 || max_depth > 20) throw InputError("depth must be in 0..20 (got " + std::to_string(max_depth) + ")");
   if (leaf_seeds < 1) throw InputError("leaf seeds must be at least 1");
   if (vegas_calls < 100) throw InputError("VEGAS calls must be at least 100");
+  if (p < 2) throw InputError("the power p must be at least 2");
 }
 
 double box_shape_ratio(const Box& b) {
@@ -57,12 +58,13 @@ Box half(const Box& b, int axis, double t, int side) {
 
 KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOptions& options) {
   options.validate();
-  const auto rho = [&field](const Vec3& y) { return field.density(y); };
+  const int p = options.p;
+  const auto weight = [&field, p](const Vec3& y) { return seed_density(field, y, p); };
   KdTree tree;
   KdNode root;
   root.box = box;
   root.seeds = total_seeds;
-  root.weight = vegas_integrate(box, rho, options.vegas_calls, options.seed);
+  root.weight = vegas_integrate(box, weight, options.vegas_calls, options.seed);
   tree.node.push_back(root);
   // Breadth-first: node ids grow with depth, children after their parent.
   for (std::size_t n = 0; n < tree.node.size(); ++n) {
@@ -74,7 +76,7 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
     const std::uint64_t seed = options.seed + 7919 * (n + 1);
     parallel_for(3, [&](std::size_t axis) {
       const int a = static_cast<int>(axis);
-      auto left = [&](double t) { return vegas_integrate(half(nd.box, a, t, 0), rho, options.vegas_calls, seed); };
+      auto left = [&](double t) { return vegas_integrate(half(nd.box, a, t, 0), weight, options.vegas_calls, seed); };
       auto delta = [&](double t) { return std::abs(nd.weight.value - 2 * left(t).value); };  // eq. (7)
       const double lo = nd.box.lo[a], hi = nd.box.hi[a];
       const double t = golden_section(delta, lo, hi, options.relative_tolerance * (hi - lo));
@@ -89,7 +91,7 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
       ch.depth = nd.depth + 1;
       ch.parent = static_cast<int>(n);
       // Each child's weight gets its own estimate, so that its error bar is its own.
-      ch.weight = vegas_integrate(ch.box, rho, options.vegas_calls, seed + 1 + side);
+      ch.weight = vegas_integrate(ch.box, weight, options.vegas_calls, seed + 1 + side);
       tree.node[n].child[side] = static_cast<int>(tree.node.size());
       tree.node.push_back(ch);
     }

@@ -7,10 +7,11 @@
 using namespace cvtmesh;
 
 namespace {
-// rho = exp(x + 2y) z-independent: int over [lo, hi] in closed form.
-double exact_weight(const Box& b) {
-  return (std::exp(b.hi.x()) - std::exp(b.lo.x())) * (std::exp(2 * b.hi.y()) - std::exp(2 * b.lo.y())) / 2 *
-         (b.hi.z() - b.lo.z());
+// rho = exp(x + 2y), M = rho^(1/p) I: the seed density is rho^s with
+// s = 3 / (p + 3) (s = 1: rho itself), z-independent: int over [lo, hi] in closed form.
+double exact_weight(const Box& b, double s = 1) {
+  return (std::exp(s * b.hi.x()) - std::exp(s * b.lo.x())) / s *
+         (std::exp(2 * s * b.hi.y()) - std::exp(2 * s * b.lo.y())) / (2 * s) * (b.hi.z() - b.lo.z());
 }
 Field exponential_field() {
   return Field("exp", [](const Vec3& y) { return std::exp(y.x() + 2 * y.y()); },
@@ -38,20 +39,22 @@ TEST_CASE("the kd-tree covers the box exactly with leaves of equal weight") {
   SplitOptions opt;
   opt.max_depth = 3;
   opt.leaf_seeds = 100;
+  opt.p = 4;
+  const double s = 3.0 / (opt.p + 3);
   const KdTree tree = split(b, f, 1600, opt);
   const auto leaves = tree.leaves();
   REQUIRE(leaves.size() == 8);
   double volume = 0;
   int seeds = 0;
-  const double target = exact_weight(b) / 8;
+  const double target = exact_weight(b, s) / 8;
   for (int l : leaves) {
     const KdNode& n = tree.node[l];
     volume += n.box.volume();
     seeds += n.seeds;
     // The leaf's estimated weight agrees with the exact integral over its box
     // within the integrator's error (4 sigma, plus the golden section's 1e-3).
-    CHECK(std::abs(n.weight.value - exact_weight(n.box)) <= 4 * n.weight.error + 1e-3 * target);
-    CHECK(exact_weight(n.box) == Approx(target).epsilon(0.02));
+    CHECK(std::abs(n.weight.value - exact_weight(n.box, s)) <= 4 * n.weight.error + 1e-3 * target);
+    CHECK(exact_weight(n.box, s) == Approx(target).epsilon(0.02));
   }
   CHECK(volume == Approx(b.volume()).epsilon(1e-12));
   CHECK(seeds == 1600);
@@ -92,4 +95,13 @@ TEST_CASE("invalid split options are rejected") {
   opt.max_depth = 3;
   opt.leaf_seeds = 0;
   CHECK_THROWS(opt.validate());
+  opt.leaf_seeds = 10;
+  opt.p = 0;
+  CHECK_THROWS(opt.validate());
+}
+
+TEST_CASE("the seed density of the Lp optimum is |det M|^(p/(p+3))") {
+  const Field f = exponential_field();
+  const Vec3 y(0.3, 0.2, 0.7);
+  for (int p : {2, 4, 8}) CHECK(seed_density(f, y, p) == Approx(std::pow(f.density(y), 3.0 / (p + 3))).epsilon(1e-12));
 }

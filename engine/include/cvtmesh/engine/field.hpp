@@ -50,8 +50,15 @@ class Field {
 /// periodic. `domain` supplies the default centre (its bounding-box centre).
 Field make_field(const std::string& spec, const Domain& domain);
 
-/// int_VOI rho, by a degree-3 rule on each tetrahedron.
-double integrate_density(const Field& field, const Domain& domain);
+/// The density of seeds at the optimum of the Lp energy, up to a constant:
+/// a cell of volume v at y costs about |det M(y)|^(p/3) v^(1+p/3), and
+/// minimising the sum at a fixed number of cells gives seeds per volume
+/// proportional to |det M(y)|^(p/(p+3)) (rho^(3/(p+3)) for M = rho^(1/p) I).
+/// The hierarchical method shares seeds between boxes by its integral.
+double seed_density(const Field& field, const Vec3& y, int p);
+
+/// int over the VOI of seed_density (cubature of degree 3 per tetrahedron).
+double integrate_seed_density(const Field& field, const Domain& domain, int p);
 
 /// Throws InputError when rho <= 0 or M is non-finite or singular at any of
 /// the domain's points and tetrahedron centroids.
