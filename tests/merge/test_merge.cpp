@@ -112,9 +112,7 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
   const Junction j = find_junction(box, seeds, 0, 0.5);
   const std::vector<double> before = cell_volumes(box, seeds);
   std::vector<Vec3> merged = seeds;
-  MergeOptions one_round;
-  one_round.rounds = 1;
-  const MergeReport rep = merge_children(box, 0, 0.5, field, merged, solver, one_round);
+  const MergeReport rep = merge_children(box, 0, 0.5, field, merged, solver, MergeOptions{});
   CHECK(rep.junction_seeds == static_cast<int>(j.moving.size()));
   CHECK(rep.energy_after < rep.energy_before);
   const std::vector<double> after = cell_volumes(box, merged);
@@ -133,7 +131,9 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
 
   // Several rounds, each with its own junction: still only cells near the cut change.
   std::vector<Vec3> rounds = seeds;
-  merge_children(box, 0, 0.5, field, rounds, solver, MergeOptions{});
+  MergeOptions three_rounds;
+  three_rounds.rounds = 3;
+  merge_children(box, 0, 0.5, field, rounds, solver, three_rounds);
   const LpEnergy lp(field, 4);
   CHECK(evaluate(Region::of_box(box), lp, rounds).energy < evaluate(Region::of_box(box), lp, merged).energy);
   const std::vector<double> after3 = cell_volumes(box, rounds);

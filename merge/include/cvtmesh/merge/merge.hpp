@@ -16,7 +16,9 @@ struct MergeOptions {
   /// balls anew around the seeds' current places, so that junction seeds can
   /// travel farther than one ball (often a small fraction of the spacing in a
   /// near-regular CVT) while every round keeps the cells beyond V1 unchanged.
-  int rounds = 3;
+  /// One by default, as in the paper: on BD at N = 100,000 three rounds made
+  /// the merges cost more than the leaves.
+  int rounds = 1;
   void validate() const;   ///< throws InputError
 };
 
