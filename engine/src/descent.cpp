@@ -63,6 +63,20 @@ double gradient_norm(const Vector& g) { return g.norm(); }
 // cell's size V^(1/3) (the mean size for vanished cells), so that with steps
 // alpha <= 2 no seed jumps far beyond its neighbours, out of the region, or
 // off the diagram, where its cell would vanish and nothing would pull it back.
+// The same per seed for the region's bounding box: x_i + alpha d_i stays in it
+// for every alpha <= 2 (a seed outside may only move back).
+void clip_to_box(Vector& d, const Vector& x, const Box& bounds) {
+  for (Eigen::Index i = 0; i < d.size() / 3; ++i) {
+    double t = 2;
+    for (int k = 0; k < 3; ++k) {
+      const double dk = d[3 * i + k], xk = x[3 * i + k];
+      if (dk > 0) t = std::min(t, std::max(0.0, (bounds.hi[k] - xk) / dk));
+      if (dk < 0) t = std::min(t, std::max(0.0, (bounds.lo[k] - xk) / dk));
+    }
+    if (t < 2) d.segment<3>(3 * i) *= 0.5 * t;
+  }
+}
+
 void clip_to_cells(Vector& d, const Evaluation& ev) {
   double mean = 0;
   int counted = 0;
@@ -167,8 +181,9 @@ Objective full_objective(const Region& region, const LpEnergy& energy) {
   return [&region, &energy](const std::vector<Vec3>& seeds) { return evaluate(region, energy, seeds); };
 }
 
-StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, int p, const SolverOptions& options,
-                    double step_tolerance, const std::function<void(const IterationRecord&)>& record) {
+StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const Box& bounds, int p,
+                    const SolverOptions& options, double step_tolerance,
+                    const std::function<void(const IterationRecord&)>& record) {
   StageResult result;
   Vector x = flatten(seeds);
   Evaluation ev = objective(seeds);
@@ -197,11 +212,13 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, int p,
     }
     Vector d = -r;
     clip_to_cells(d, ev);
+    clip_to_box(d, x, bounds);
     double df0 = g.dot(d);
     if (!(df0 < 0)) {  // not a descent direction: fall back to the preconditioned gradient
       pairs.clear();
       d = -apply_blocks(h0, g);
       clip_to_cells(d, ev);
+      clip_to_box(d, x, bounds);
       df0 = g.dot(d);
     }
     LineSearch ls{objective, x, d, ev.energy, df0};

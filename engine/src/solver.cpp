@@ -48,7 +48,7 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   if (options.lloyd_iterations > 0) add(lloyd(seeds, region, field, options, step_tol, record));
   for (int p = options.progressive ? 2 : options.p; p <= options.p; p += 2) {
     const LpEnergy energy(field, p, options.cubature_margin);
-    add(descend(seeds, full_objective(region, energy), p, options, step_tol, record));
+    add(descend(seeds, full_objective(region, energy), region.box, p, options, step_tol, record));
   }
   result.seeds = std::move(seeds);
   return result;

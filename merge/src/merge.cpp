@@ -37,7 +37,7 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   SolverOptions local = solver;
   local.max_iterations = options.max_iterations;
   double last = before;
-  const StageResult r = descend(x, restricted, solver.p, local, solver.tolerance * h,
+  const StageResult r = descend(x, restricted, parent, solver.p, local, solver.tolerance * h,
                                 [&](const IterationRecord& rec) { last = rec.energy; });
   report.iterations += r.iterations;
   report.evaluations += r.evaluations + 1;

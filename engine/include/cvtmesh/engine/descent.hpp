@@ -25,10 +25,11 @@ struct StageResult {
 /// (in Evaluation::cell[i].hessian) of the moving points.
 using Objective = std::function<Evaluation(const std::vector<Vec3>&)>;
 
-/// Minimises objective over x (updated in place); p labels the records.
-/// step_tolerance is absolute.
-StageResult descend(std::vector<Vec3>& x, const Objective& objective, int p, const SolverOptions& options,
-                    double step_tolerance, const std::function<void(const IterationRecord&)>& record);
+/// Minimises objective over x (updated in place); no point leaves `bounds`
+/// (the region's bounding box); p labels the records. step_tolerance is absolute.
+StageResult descend(std::vector<Vec3>& x, const Objective& objective, const Box& bounds, int p,
+                    const SolverOptions& options, double step_tolerance,
+                    const std::function<void(const IterationRecord&)>& record);
 
 /// The exact method's objective: f_CVT over the whole restricted diagram.
 Objective full_objective(const Region& region, const LpEnergy& energy);

@@ -7,7 +7,7 @@ namespace cvtmesh {
 
 struct Region {
   const Domain* domain = nullptr;  ///< the VOI, or null for a box region
-  Box box;                         ///< the box region (ignored with a VOI)
+  Box box;                         ///< the box region, or the VOI's bounding box (no seed leaves it)
 
   static Region voi(const Domain& d) { return Region{&d, d.bounding_box()}; }
   static Region of_box(const Box& b) { return Region{nullptr, b}; }
