@@ -1,10 +1,10 @@
 // cvtmesh: the command line over the C++ API.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 
 #include "cases.hpp"
 #include "cvtmesh/cvtmesh.hpp"
@@ -159,17 +159,9 @@ int check(const CheckArgs& a) {
   const bool valid = problems.empty() && closed.valid && shape.non_convex_cells == 0 && shape.warped_faces == 0 &&
                      shape.open_boundary_edges == 0;
   if (!a.report.empty()) {
-    std::ostringstream j;
-    j.precision(17);
-    j << "{\n  \"valid\": " << (valid ? "true" : "false") << ",\n  \"cells\": " << mesh.cell_count()
-      << ",\n  \"volume\": " << closed.total_volume << ",\n  \"quality\": {";
-    for (std::size_t k = 0; k < quality.stats.size(); ++k) {
-      const QualityStat& q = quality.stats[k];
-      j << (k ? "," : "") << "\n    \"" << q.name << "\": {\"mean\": " << q.mean << ", \"min\": " << q.min
-        << ", \"max\": " << q.max << "}";
-    }
-    j << "\n  }\n}\n";
-    write_text(a.report, j.str());
+    nlohmann::json j = {{"valid", valid}, {"cells", mesh.cell_count()}, {"volume", closed.total_volume}};
+    for (const QualityStat& q : quality.stats) j["quality"][q.name] = {{"mean", q.mean}, {"min", q.min}, {"max", q.max}};
+    write_text(a.report, j.dump(2) + "\n");
   }
   std::printf("%s\n", valid ? "valid" : "INVALID");
   return valid ? 0 : 1;

@@ -21,10 +21,6 @@ std::string strip_extension(const std::string& path) {
   return path.substr(0, dot);
 }
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // Parses "name:a,b,c" arguments into exactly `n` numbers (or none).
 std::vector<double> spec_numbers(const std::string& spec, std::size_t n) {
   const auto colon = spec.find(':');
@@ -101,6 +97,15 @@ Domain read_medit(const std::string& path) {
   std::vector<int> region;
   std::vector<SurfaceLabel> labels;
   bool have_vertices = false;
+  // A 1-based vertex index, as a 0-based one.
+  auto vertex = [&]() {
+    const int at = in.line();
+    const long v = in.integer("a vertex index");
+    if (v < 1 || v > static_cast<long>(pts.size()))
+      throw InputError(path + ":" + std::to_string(at) + ": vertex index " + std::to_string(v) +
+                       " is out of range 1.." + std::to_string(pts.size()));
+    return static_cast<int>(v - 1);
+  };
   while (!in.done()) {
     const std::string key = in.word("a section keyword");
     if (key == "MeshVersionFormatted") {
@@ -122,14 +127,7 @@ Domain read_medit(const std::string& path) {
       tets.resize(n);
       region.resize(n);
       for (long t = 0; t < n; ++t) {
-        for (int k = 0; k < 4; ++k) {
-          const int at = in.line();
-          const long v = in.integer("a vertex index");
-          if (v < 1 || v > static_cast<long>(pts.size()))
-            throw InputError(path + ":" + std::to_string(at) + ": vertex index " + std::to_string(v) +
-                             " is out of range 1.." + std::to_string(pts.size()));
-          tets[t][k] = static_cast<int>(v - 1);
-        }
+        for (int k = 0; k < 4; ++k) tets[t][k] = vertex();
         region[t] = static_cast<int>(in.integer("a tetrahedron reference"));
       }
     } else if (key == "Triangles") {
@@ -139,14 +137,7 @@ Domain read_medit(const std::string& path) {
       const long n = in.count("the number of triangles");
       for (long t = 0; t < n; ++t) {
         SurfaceLabel s;
-        for (int k = 0; k < 3; ++k) {
-          const int at = in.line();
-          const long v = in.integer("a vertex index");
-          if (v < 1 || v > static_cast<long>(pts.size()))
-            throw InputError(path + ":" + std::to_string(at) + ": vertex index " + std::to_string(v) +
-                             " is out of range 1.." + std::to_string(pts.size()));
-          s.triangle[k] = static_cast<int>(v - 1);
-        }
+        for (int k = 0; k < 3; ++k) s.triangle[k] = vertex();
         s.label = static_cast<int>(in.integer("a triangle reference"));
         labels.push_back(s);
       }
@@ -186,11 +177,11 @@ Domain load_domain(const std::string& spec, const std::string& surface_switches)
   }
   if (spec == "sphere-hole") return make_sphere_hole();
   if (spec == "cube20") return make_cube_grid(20);
-  if (ends_with(spec, ".node") || ends_with(spec, ".ele")) return read_tetgen(spec);
-  if (ends_with(spec, ".mesh")) return read_medit(spec);
-  if (ends_with(spec, ".msh")) return read_gmsh(spec);
-  if (ends_with(spec, ".vtu") || ends_with(spec, ".vtk")) return read_vtk(spec);
-  if (ends_with(spec, ".stl") || ends_with(spec, ".off") || ends_with(spec, ".obj"))
+  if (has_extension(spec, ".node") || has_extension(spec, ".ele")) return read_tetgen(spec);
+  if (has_extension(spec, ".mesh")) return read_medit(spec);
+  if (has_extension(spec, ".msh")) return read_gmsh(spec);
+  if (has_extension(spec, ".vtu") || has_extension(spec, ".vtk")) return read_vtk(spec);
+  if (has_extension(spec, ".stl") || has_extension(spec, ".off") || has_extension(spec, ".obj"))
     return tetrahedralize_surface(spec, surface_switches);
   throw InputError("unknown domain '" + spec +
                    "' (expected box[:x0,y0,z0,x1,y1,z1], torus[:R,r], sphere-hole, cube20, "

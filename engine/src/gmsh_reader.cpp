@@ -173,23 +173,18 @@ Domain read_gmsh(const std::string& path) {
   } while (in.next(line));
   if (version == 0) throw InputError(path + ": no $MeshFormat section");
   if (tet_tags.empty()) throw InputError(path + ": no tetrahedra (element type 4)");
+  auto node = [&](long tag, const char* element, std::size_t number) {
+    const auto it = node_index.find(tag);
+    if (it == node_index.end())
+      throw InputError(path + ": " + element + " " + std::to_string(number + 1) + " refers to unknown node " +
+                       std::to_string(tag));
+    return it->second;
+  };
   std::vector<std::array<int, 4>> tets(tet_tags.size());
   for (std::size_t t = 0; t < tet_tags.size(); ++t)
-    for (int k = 0; k < 4; ++k) {
-      const auto it = node_index.find(tet_tags[t][k]);
-      if (it == node_index.end())
-        throw InputError(path + ": tetrahedron " + std::to_string(t + 1) + " refers to unknown node " +
-                         std::to_string(tet_tags[t][k]));
-      tets[t][k] = it->second;
-    }
+    for (int k = 0; k < 4; ++k) tets[t][k] = node(tet_tags[t][k], "tetrahedron", t);
   for (std::size_t t = 0; t < tri_tags.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const auto it = node_index.find(tri_tags[t][k]);
-      if (it == node_index.end())
-        throw InputError(path + ": triangle " + std::to_string(t + 1) + " refers to unknown node " +
-                         std::to_string(tri_tags[t][k]));
-      labels[t].triangle[k] = it->second;
-    }
+    for (int k = 0; k < 3; ++k) labels[t].triangle[k] = node(tri_tags[t][k], "triangle", t);
   // Gmsh orders tetrahedra either way round; orient them positively.
   for (auto& t : tets)
     if (tet_volume(pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]) < 0) std::swap(t[2], t[3]);

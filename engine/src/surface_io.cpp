@@ -13,12 +13,6 @@ namespace cvtmesh {
 
 namespace {
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  if (s.size() < suffix.size()) return false;
-  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
-                    [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
-}
-
 // Builds a Surface, merging points with identical coordinates and keeping
 // the line each facet came from for error messages.
 struct Builder {
@@ -225,9 +219,9 @@ Surface read_obj(const std::string& path) {
 }  // namespace
 
 Surface read_surface(const std::string& path) {
-  if (ends_with(path, ".stl")) return read_stl(path);
-  if (ends_with(path, ".off")) return read_off(path);
-  if (ends_with(path, ".obj")) return read_obj(path);
+  if (has_extension(path, ".stl")) return read_stl(path);
+  if (has_extension(path, ".off")) return read_off(path);
+  if (has_extension(path, ".obj")) return read_obj(path);
   throw InputError(path + ": unknown surface format (expected .stl, .off or .obj)");
 }
 

@@ -1,6 +1,8 @@
 // Whitespace tokens of a text file with their line numbers, for the readers:
 // every error names the file, the line and what was expected.
 #pragma once
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +14,13 @@
 #include "cvtmesh/engine/error.hpp"
 
 namespace cvtmesh {
+
+/// Whether path ends with extension (".stl"), ignoring case.
+inline bool has_extension(const std::string& path, const std::string& extension) {
+  if (path.size() < extension.size()) return false;
+  return std::equal(extension.rbegin(), extension.rend(), path.rbegin(),
+                    [](char e, char c) { return e == std::tolower(static_cast<unsigned char>(c)); });
+}
 
 // '#' starts a comment unless `comments` is false.
 class Tokens {

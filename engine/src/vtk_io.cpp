@@ -13,10 +13,6 @@ namespace cvtmesh {
 
 namespace {
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // The XML subset VTK writes: tags with quoted attributes, DataArray contents
 // as whitespace-separated numbers. Written by hand because only this subset
 // is needed and every error must name its line.
@@ -307,7 +303,7 @@ VtkGrid read_vtk_grid(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open file");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": file is empty");
-  VtkGrid g = ends_with(path, ".vtk") ? read_legacy(path) : read_vtu(path, std::move(text));
+  VtkGrid g = has_extension(path, ".vtk") ? read_legacy(path) : read_vtu(path, std::move(text));
   validate(path, g);
   return g;
 }
