@@ -35,6 +35,7 @@ struct RunArgs {
   bool openfoam_binary = false;
   double sliver_face = CleanOptions{}.sliver_face, tiny_edge = CleanOptions{}.tiny_edge,
          max_shift = CleanOptions{}.max_shift;
+  double boundary_skewness = BoundaryMerge{}.max_skewness, feature_angle = BoundaryMerge{}.feature_angle;
 };
 
 struct EnergyArgs {
@@ -79,6 +80,8 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.clean.sliver_face = a.sliver_face;
   opt.clean.tiny_edge = a.tiny_edge;
   opt.clean.max_shift = a.max_shift;
+  opt.boundary.max_skewness = a.boundary_skewness;
+  opt.boundary.feature_angle = a.feature_angle;
   opt.solver.p = a.p;
   opt.solver.max_iterations = a.max_iter;
   opt.solver.lloyd_iterations = a.lloyd_iter;
@@ -126,7 +129,9 @@ struct CheckArgs {
 };
 
 // Exit 0 only when the mesh is valid: conforming, closed cells that tile a
-// watertight boundary, convex cells with planar faces (and the volume, if given).
+// watertight boundary, convex cells with planar inner faces (and the volume, if
+// given). Warped boundary faces are reported, not failed: merging across bends
+// of a curved surface makes them on purpose.
 int check(const CheckArgs& a) {
   std::vector<std::string> problems;
   const PolyMesh mesh = read_polymesh(a.path, problems);
@@ -149,7 +154,11 @@ int check(const CheckArgs& a) {
   line("convex cells", shape.non_convex_cells == 0,
        " (across internal faces; largest excess " + std::to_string(shape.max_concavity) + " cell sizes; " +
            std::to_string(shape.concave_boundary_cells) + " cells follow a concave boundary)");
-  line("planar faces", shape.warped_faces == 0, " (largest warp " + std::to_string(shape.max_warp) + " cell sizes)");
+  line("planar inner faces", shape.warped_faces == 0,
+       " (largest warp " + std::to_string(shape.max_warp) + " cell sizes)");
+  std::printf("  %-20s %d warped (largest warp %g cell sizes; expected only where faces were merged across "
+              "bends of a curved surface)\n",
+              "boundary faces", shape.warped_boundary_faces, shape.max_boundary_warp);
   std::printf("quality (mean, min, max):\n");
   for (const QualityStat& q : quality.stats)
     std::printf("  %-26s %12.6g %12.6g %12.6g\n", q.name.c_str(), q.mean, q.min, q.max);
@@ -213,6 +222,13 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--tiny-edge", ra.tiny_edge, "weld edges shorter than this times V^(1/3), e.g. 0.02 (0 = keep all)")
       ->capture_default_str();
   run_cmd->add_option("--max-shift", ra.max_shift, "welding moves no point farther than this times V^(1/3)")
+      ->capture_default_str();
+  run_cmd->add_option("--boundary-skewness", ra.boundary_skewness,
+                      "merge boundary faces more skewed than this (checkMesh's measure; it fails above 4) with a "
+                      "neighbouring boundary face of their cell across a bend of the surface, e.g. 2.5 (0 = keep "
+                      "planar faces)")
+      ->capture_default_str();
+  run_cmd->add_option("--feature-angle", ra.feature_angle, "--boundary-skewness: only across bends of at most this angle (degrees)")
       ->capture_default_str();
   run_cmd->add_option("--threads", ra.threads, "worker threads (0 = all cores)")->capture_default_str();
   run_cmd->add_option("--seed", ra.seed, "random seed of the initial sampling")->capture_default_str();

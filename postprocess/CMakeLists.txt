@@ -1,5 +1,6 @@
 add_library(cvtmesh_postprocess
   src/polymesh.cpp
+  src/boundary_facets.cpp
   src/build_mesh.cpp
   src/mesh_check.cpp
   src/vtu_writer.cpp

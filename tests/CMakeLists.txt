@@ -22,7 +22,8 @@ cvtmesh_test(test_engine
   engine/test_solver.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_postprocess)
-cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp postprocess/test_polymesh_io.cpp)
+cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp postprocess/test_polymesh_io.cpp
+  postprocess/test_boundary_merge.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_api)
 cvtmesh_test(test_api api/test_regression.cpp)
@@ -39,15 +40,20 @@ cvtmesh_test(test_kdtree kdtree/test_kdtree.cpp)
 set(CVTMESH_TEST_LIBS cvtmesh_api)
 cvtmesh_test(test_merge merge/test_merge.cpp)
 
-# OpenFOAM's checkMesh on a box case for each method. (On the torus, checkMesh
-# still flags the small boundary faces where a cell's boundary crosses a crease
-# of the faceted surface as skewed; see the README.)
+# OpenFOAM's checkMesh on a box, a cube grid and a torus case for each method.
+# On the torus, skewed boundary faces where cells cross bends of the faceted
+# surface are merged (--boundary-skewness), as the README recommends for
+# finite-volume solvers.
 foreach(method exact hierarchical)
-  foreach(domain box cube20)
+  foreach(domain box cube20 torus)
+    set(extra "")
+    if(domain STREQUAL "torus")
+      set(extra --boundary-skewness 2.5)
+    endif()
     add_test(NAME checkMesh_${method}_${domain}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam.sh $<TARGET_FILE:cvtmesh>
                      ${CMAKE_CURRENT_BINARY_DIR}/foam_${method}_${domain} --method ${method} --domain ${domain}
-                     --field radial --p 4 --seeds 400 --leaf-seeds 100 --depth 2 --max-iter 10 --lloyd-iter 10)
+                     --field radial --p 4 --seeds 400 --leaf-seeds 100 --depth 2 --max-iter 10 --lloyd-iter 10 ${extra})
     set_tests_properties(checkMesh_${method}_${domain} PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()

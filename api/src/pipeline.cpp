@@ -75,6 +75,9 @@ void Options::validate() const {
     throw InputError("the sliver face threshold must be in [0, 0.5]");
   if (!(clean.tiny_edge >= 0 && clean.tiny_edge <= 0.5)) throw InputError("the tiny edge threshold must be in [0, 0.5]");
   if (!(clean.max_shift >= 0 && clean.max_shift <= 0.5)) throw InputError("the largest weld shift must be in [0, 0.5]");
+  boundary.validate();
+  if (boundary.max_skewness > 0 && (clean.sliver_face > 0 || clean.tiny_edge > 0))
+    throw InputError("welding keeps points on planar boundary facets: it cannot be combined with merging boundary faces");
   SplitOptions split;
   split.max_depth = depth;
   split.leaf_seeds = leaf_seeds;
@@ -127,9 +130,9 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
     out.seeds = hierarchical_seeds(domain, field, options, out.report);
   }
   const Evaluation ev = evaluate(region, LpEnergy(field, options.solver.p, options.solver.cubature_margin), out.seeds);
-  out.mesh = build_mesh(region, out.seeds);
+  out.mesh = build_mesh(region, out.seeds, options.boundary);
   out.report.cleaning = clean_mesh(out.mesh, options.clean);
-  const MeshCheck check = check_mesh(out.mesh, domain.volume());
+  const MeshCheck check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);
 
   const int cells = out.mesh.cell_count();
   std::vector<double> seed_id(cells), reg(cells), energy(cells), ratio(cells), grad(cells);
@@ -157,6 +160,8 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.energy = ev.energy;
   r.domain_volume = domain.volume();
   r.cells_volume = check.total_volume;
+  r.merged_boundary_faces = out.mesh.merged_boundary_faces;
+  r.merge_volume = out.mesh.merge_volume;
   r.valid = check.valid;
   r.iterations = solved.iterations;
   r.evaluations = solved.evaluations + 1;

@@ -38,6 +38,7 @@ std::string report_json(const Report& r) {
     for (const auto& [stage, sec] : r.stage_seconds) j["stage_seconds"][stage] = sec;
   }
   for (const QualityStat& q : r.quality) j["quality"][q.name] = {{"mean", q.mean}, {"min", q.min}, {"max", q.max}};
+  j["boundary_merge"] = {{"faces_merged", r.merged_boundary_faces}, {"volume_change", r.merge_volume}};
   j["cleaning"] = {{"faces_welded", r.cleaning.faces_welded},
                    {"edges_welded", r.cleaning.edges_welded},
                    {"faces_removed", r.cleaning.faces_removed},

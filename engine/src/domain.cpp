@@ -31,7 +31,7 @@ Domain::Domain(std::string source, std::vector<Vec3> points, std::vector<std::ar
     : source_(std::move(source)), point_(std::move(points)), tet_(std::move(tets)),
       region_(std::move(region)) {
   validate_and_index();
-  find_facets(surface_labels);
+  find_labels(surface_labels);
   find_walls();
 }
 
@@ -136,64 +136,19 @@ void Domain::validate_and_index() {
   boundary_tree_ = BoxTree(std::move(tri_boxes));
 }
 
-// Facets: flood fill over edge-adjacent boundary triangles that share the
-// seed triangle's plane and label. Labels on inner faces are ignored.
-void Domain::find_facets(const std::vector<SurfaceLabel>& surface_labels) {
-  const int nb = static_cast<int>(boundary_tri_.size());
+// Surface labels of the boundary triangles; labels on inner faces are ignored.
+void Domain::find_labels(const std::vector<SurfaceLabel>& surface_labels) {
   std::map<std::array<int, 3>, int> label_of;
   for (const SurfaceLabel& s : surface_labels) {
     std::array<int, 3> key = s.triangle;
     sort3(key);
     label_of[key] = s.label;
   }
-  boundary_label_.assign(nb, 0);
-  std::map<std::pair<int, int>, int> tri_of_edge;  // directed edge -> boundary triangle
-  for (int i = 0; i < nb; ++i) {
-    const auto& t = boundary_tri_[i];
+  boundary_label_.assign(boundary_tri_.size(), 0);
+  for (std::size_t i = 0; i < boundary_tri_.size(); ++i) {
     const auto it = label_of.find(face_[boundary_face_id_[i]]);
     if (it != label_of.end()) boundary_label_[i] = it->second;
-    for (int k = 0; k < 3; ++k) tri_of_edge[{t[k], t[(k + 1) % 3]}] = i;
   }
-  const double diag = diagonal();
-  std::vector<int> facet(nb, -1);
-  facet_count_ = 0;
-  for (int s = 0; s < nb; ++s) {
-    if (facet[s] >= 0) continue;
-    const auto& ts = boundary_tri_[s];
-    const Vec3& a = point_[ts[0]];
-    const Vec3 n = (point_[ts[1]] - a).cross(point_[ts[2]] - a).normalized();
-    std::vector<int> stack = {s};
-    facet[s] = facet_count_;
-    facet_label_.push_back(boundary_label_[s]);
-    while (!stack.empty()) {
-      const auto t = boundary_tri_[stack.back()];
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k) {
-        const int o = tri_of_edge.at({t[(k + 1) % 3], t[k]});
-        if (facet[o] >= 0 || boundary_label_[o] != boundary_label_[s]) continue;
-        const auto& to = boundary_tri_[o];
-        const Vec3 m = (point_[to[1]] - point_[to[0]]).cross(point_[to[2]] - point_[to[0]]).normalized();
-        bool flat = (m - n).norm() < tol::coplanar_rel;
-        for (int v : to) flat = flat && std::abs(n.dot(point_[v] - a)) < tol::coplanar_rel * diag;
-        if (!flat) continue;
-        facet[o] = facet_count_;
-        stack.push_back(o);
-      }
-    }
-    ++facet_count_;
-  }
-  face_facet_.assign(face_.size(), -1);
-  for (int i = 0; i < nb; ++i) face_facet_[boundary_face_id_[i]] = facet[i];
-  crease_point_.assign(point_.size(), 0);
-  for (const auto& [e, i] : tri_of_edge)
-    if (e.first < e.second && facet[i] != facet[tri_of_edge.at({e.second, e.first})]) {
-      crease_edge_.push_back(e);
-      crease_point_[e.first] = crease_point_[e.second] = 1;
-    }
-}
-
-bool Domain::is_crease(int a, int b) const {
-  return std::binary_search(crease_edge_.begin(), crease_edge_.end(), std::make_pair(std::min(a, b), std::max(a, b)));
 }
 
 // A VOI is treated as a convex polytope when its boundary triangles lie on at

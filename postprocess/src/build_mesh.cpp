@@ -2,13 +2,19 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
+#include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
+#include "cvtmesh/postprocess/boundary_facets.hpp"
+#include "cvtmesh/postprocess/cell_geometry.hpp"
+#include "cvtmesh/postprocess/quality.hpp"
 
 namespace cvtmesh {
 
@@ -45,6 +51,8 @@ struct CellPolygons {
   std::vector<Key> key;
   std::vector<Vec3> position;
   std::vector<Polygon> polygon;
+  int merged_faces = 0;
+  double merge_volume = 0;  // the cell's mesh volume minus its restricted cell's
 };
 
 // What of the VOI a vertex lies on, and whether that entity disappears from
@@ -52,8 +60,8 @@ struct CellPolygons {
 // inside a planar boundary facet (coplanar pieces of a cell are one face).
 struct VoiTopology {
   const Domain* domain = nullptr;
+  const BoundaryFacets* facets = nullptr;
 
-  explicit VoiTopology(const Domain* d) : domain(d) {}
   // The atom of the VOI entity where the given VOI faces meet, and whether it is interior.
   std::pair<std::int64_t, bool> entity(const std::vector<std::int64_t>& faces) const {
     if (faces.size() == 1)
@@ -66,19 +74,208 @@ struct VoiTopology {
                    common.end());
     }
     if (common.size() >= 2)
-      return {atom(kEdge, edge_id(common[0], common[1])), !domain->is_crease(common[0], common[1])};
+      return {atom(kEdge, edge_id(common[0], common[1])), !facets->is_crease(common[0], common[1])};
     const int v = common.empty() ? -1 : common[0];
-    return {atom(kPoint, v), v < 0 || !domain->is_crease_point(v)};
+    return {atom(kPoint, v), v < 0 || !facets->is_crease_point(v)};
   }
   // Faces of a cell are grouped by plane: boundary pieces by their facet.
   std::int64_t plane_key(PlaneTag tag) const {
     if (tag.kind() != PlaneKind::TetFace) return tag.packed;
-    return PlaneTag::tet_face(domain->face_facet(static_cast<int>(tag.id()))).packed;
+    return PlaneTag::tet_face(facets->facet_of_face(static_cast<int>(tag.id()))).packed;
   }
 };
 
+// Cancels directed edges used both ways (seams), chains the rest into loops
+// and appends them as polygons, without the vertices flagged interior.
+// Returns the number of loops.
+int chain_loops(const std::vector<std::pair<int, int>>& e, PlaneTag tag, const std::vector<char>& interior,
+                std::vector<Polygon>& out) {
+  std::vector<std::pair<int, int>> rim;
+  for (const auto& [a, b] : e)
+    if (std::find(e.begin(), e.end(), std::make_pair(b, a)) == e.end()) rim.emplace_back(a, b);
+  std::vector<char> used(rim.size(), 0);
+  int loops = 0;
+  for (std::size_t s = 0; s < rim.size(); ++s) {
+    if (used[s]) continue;
+    Polygon poly;
+    poly.tag = tag;
+    std::size_t cur = s;
+    while (!used[cur]) {
+      used[cur] = 1;
+      if (!interior[rim[cur].first]) poly.vertex.push_back(rim[cur].first);
+      const int head = rim[cur].second;
+      std::size_t nxt = cur;
+      for (std::size_t t = 0; t < rim.size(); ++t)
+        if (!used[t] && rim[t].first == head) {
+          nxt = t;
+          break;
+        }
+      if (nxt == cur) break;
+      cur = nxt;
+    }
+    if (poly.vertex.size() >= 3) out.push_back(std::move(poly)), ++loops;
+  }
+  return loops;
+}
+
+// Area vector and divergence flux int x.n dA / 3 (relative to o) of a loop
+// fanned from the mean of its points, as cell_geometry fans faces.
+struct Fan {
+  Vec3 area = Vec3::Zero();
+  double flux = 0;
+};
+Fan fan(const std::vector<int>& loop, const std::vector<Vec3>& position, const Vec3& o) {
+  Vec3 m = Vec3::Zero();
+  for (int v : loop) m += position[v];
+  m /= static_cast<double>(loop.size());
+  Fan r;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const Vec3 &a = position[loop[k]], &b = position[loop[(k + 1) % loop.size()]];
+    r.area += 0.5 * (a - m).cross(b - m);
+    r.flux += (m - o).dot((a - o).cross(b - o)) / 6.0;
+  }
+  return r;
+}
+
+// Whether a loop, seen along its area vector, is a simple polygon: no two
+// edges that are not neighbours cross or touch.
+bool simple_loop(const std::vector<int>& loop, const std::vector<Vec3>& position, const Vec3& area) {
+  const Vec3 n = area.normalized();
+  const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
+  const int m = static_cast<int>(loop.size());
+  std::vector<Eigen::Vector2d> q(m);
+  for (int k = 0; k < m; ++k) q[k] = {u.dot(position[loop[k]]), w.dot(position[loop[k]])};
+  auto orient = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const Eigen::Vector2d x = b - a, y = c - a;
+    return x.x() * y.y() - x.y() * y.x();
+  };
+  for (int i = 0; i < m; ++i)
+    for (int j = i + 2; j < m; ++j) {
+      if (i == 0 && j == m - 1) continue;
+      const auto &a = q[i], &b = q[(i + 1) % m], &c = q[j], &d = q[(j + 1) % m];
+      const double abc = orient(a, b, c), abd = orient(a, b, d), cda = orient(c, d, a), cdb = orient(c, d, b);
+      if (abc == 0 && abd == 0) {  // collinear: do they overlap along the line?
+        const Eigen::Vector2d t = b - a;
+        const double s0 = t.dot(c - a), s1 = t.dot(d - a);
+        if (std::max(s0, s1) >= 0 && std::min(s0, s1) <= t.squaredNorm()) return false;
+      } else if (abc * abd <= 0 && cda * cdb <= 0) {
+        return false;
+      }
+    }
+  return true;
+}
+
+// The centroid of a cell from its planar polygons: tetrahedra from its first
+// point to the fan of each polygon from its first point.
+Vec3 cell_centroid(const CellPolygons& cell) {
+  const Vec3 o = cell.position[0];
+  Vec3 first = Vec3::Zero();
+  double volume = 0;
+  for (const Polygon& poly : cell.polygon) {
+    const Vec3& a = cell.position[poly.vertex[0]];
+    for (std::size_t k = 1; k + 1 < poly.vertex.size(); ++k) {
+      const Vec3 &b = cell.position[poly.vertex[k]], &c = cell.position[poly.vertex[k + 1]];
+      const double v = (a - o).dot((b - o).cross(c - o)) / 6.0;
+      volume += v;
+      first += v * (a + b + c - 3 * o) / 4.0;
+    }
+  }
+  return o + first / volume;
+}
+
+// A boundary polygon of one cell, the facets it covers and its skewness.
+struct BoundaryGroup {
+  int polygon;
+  std::vector<int> facets;
+  double skewness;
+};
+
+// Repeatedly merges the most skewed boundary polygon above merge.max_skewness
+// (or with an inverted pyramid)
+// with the neighbouring boundary polygon (sharing an edge, on facets of the
+// same label that meet at a bend of at most the feature angle) that gives the
+// least skewed simple loop, while that lowers its skewness. Returns the
+// merged faces' volume minus the pieces'.
+double merge_skewed_boundary_faces(CellPolygons& cell, const std::vector<char>& interior,
+                                   const BoundaryFacets& facets, const BoundaryMerge& merge, int& merged) {
+  const double cos_bend = std::cos(merge.feature_angle * M_PI / 180);
+  const Vec3 centre = cell_centroid(cell);
+  const Vec3 o = cell.position[0];
+  // Infinite where the face's pyramid from the centre is inverted (a cell
+  // wrapped around a concave part of the surface): checkMesh fails that too.
+  auto skewness = [&](const std::vector<int>& loop) {
+    const int n = static_cast<int>(loop.size());
+    const Vec3 fc = loop_centroid(cell.position, loop.data(), n), area = loop_area(cell.position, loop.data(), n);
+    if ((fc - centre).dot(area) <= 0) return HUGE_VAL;
+    return face_skewness(cell.position, loop.data(), n, fc, area, centre, nullptr);
+  };
+  std::vector<BoundaryGroup> groups;
+  for (std::size_t p = 0; p < cell.polygon.size(); ++p)
+    if (cell.polygon[p].tag.kind() == PlaneKind::TetFace)
+      groups.push_back({static_cast<int>(p), {static_cast<int>(cell.polygon[p].tag.id())},
+                        skewness(cell.polygon[p].vertex)});
+  auto directed_edges = [&](int p, std::vector<std::pair<int, int>>& e) {
+    const auto& l = cell.polygon[p].vertex;
+    for (std::size_t k = 0; k < l.size(); ++k) e.emplace_back(l[k], l[(k + 1) % l.size()]);
+  };
+  auto compatible = [&](const BoundaryGroup& a, const BoundaryGroup& b) {
+    if (facets.label(a.facets[0]) != facets.label(b.facets[0])) return false;
+    for (int i : a.facets)
+      for (int j : b.facets)
+        if (facets.normal(i).dot(facets.normal(j)) >= cos_bend) return true;
+    return false;
+  };
+  double volume_change = 0;
+  std::vector<char> settled(groups.size(), 0);  // no merge lowers its skewness (until the next merge)
+  for (;;) {
+    int g = -1;
+    for (std::size_t h = 0; h < groups.size(); ++h)
+      if (!settled[h] && groups[h].skewness > merge.max_skewness && (g < 0 || groups[h].skewness > groups[g].skewness))
+        g = static_cast<int>(h);
+    if (g < 0) break;
+    std::vector<std::pair<int, int>> eg;
+    directed_edges(groups[g].polygon, eg);
+    int best = -1;
+    Polygon best_loop;
+    double best_skew = groups[g].skewness;
+    for (std::size_t h = 0; h < groups.size(); ++h) {
+      if (static_cast<int>(h) == g || !compatible(groups[g], groups[h])) continue;
+      std::vector<std::pair<int, int>> e = eg;
+      directed_edges(groups[h].polygon, e);
+      const bool touching = std::any_of(e.begin() + eg.size(), e.end(), [&](const std::pair<int, int>& x) {
+        return std::find(eg.begin(), eg.end(), std::make_pair(x.second, x.first)) != eg.end();
+      });
+      std::vector<Polygon> joined;
+      if (!touching || chain_loops(e, cell.polygon[groups[h].polygon].tag, interior, joined) != 1) continue;
+      const Fan whole = fan(joined[0].vertex, cell.position, o);
+      if (!simple_loop(joined[0].vertex, cell.position, whole.area)) continue;
+      const double skew = skewness(joined[0].vertex);
+      if (skew < best_skew) best = static_cast<int>(h), best_skew = skew, best_loop = std::move(joined[0]);
+    }
+    if (best < 0) {
+      settled[g] = 1;
+      continue;
+    }
+    Polygon& kept = cell.polygon[groups[best].polygon];
+    volume_change += fan(best_loop.vertex, cell.position, o).flux - fan(cell.polygon[groups[g].polygon].vertex, cell.position, o).flux -
+                     fan(kept.vertex, cell.position, o).flux;
+    kept = std::move(best_loop);
+    cell.polygon[groups[g].polygon].vertex.clear();
+    groups[best].skewness = best_skew;
+    groups[best].facets.insert(groups[best].facets.end(), groups[g].facets.begin(), groups[g].facets.end());
+    groups.erase(groups.begin() + g);
+    settled.assign(groups.size(), 0);  // the merged face is a new neighbour for others
+    ++merged;
+  }
+  cell.polygon.erase(std::remove_if(cell.polygon.begin(), cell.polygon.end(),
+                                    [](const Polygon& p) { return p.vertex.empty(); }),
+                     cell.polygon.end());
+  return volume_change;
+}
+
 // The polygons of one seed's cell, pieces joined and vertices named.
-CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, const VoiTopology& voi) {
+CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, const VoiTopology& voi,
+                           const BoundaryMerge& merge) {
   CellPolygons out;
   std::unordered_map<Key, int, KeyHash> local;
   std::vector<char> interior;  // by local vertex
@@ -130,46 +327,33 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
   }
   // Per plane: cancel edges used both ways (piece seams), chain the rest into
   // loops, drop vertices that only inner VOI faces made.
-  for (auto& [packed, e] : edges) {
-    std::vector<std::pair<int, int>> rim;
-    for (const auto& [a, b] : e)
-      if (std::find(e.begin(), e.end(), std::make_pair(b, a)) == e.end()) rim.emplace_back(a, b);
-    std::vector<char> used(rim.size(), 0);
-    for (std::size_t s = 0; s < rim.size(); ++s) {
-      if (used[s]) continue;
-      Polygon poly;
-      poly.tag = PlaneTag{packed};
-      std::size_t cur = s;
-      while (!used[cur]) {
-        used[cur] = 1;
-        if (!interior[rim[cur].first]) poly.vertex.push_back(rim[cur].first);
-        const int head = rim[cur].second;
-        std::size_t nxt = cur;
-        for (std::size_t t = 0; t < rim.size(); ++t)
-          if (!used[t] && rim[t].first == head) {
-            nxt = t;
-            break;
-          }
-        if (nxt == cur) break;
-        cur = nxt;
-      }
-      if (poly.vertex.size() >= 3) out.polygon.push_back(std::move(poly));
-    }
-  }
+  for (const auto& [packed, e] : edges) chain_loops(e, PlaneTag{packed}, interior, out.polygon);
+  if (merge.max_skewness > 0 && voi.facets && !out.polygon.empty())
+    out.merge_volume = merge_skewed_boundary_faces(out, interior, *voi.facets, merge, out.merged_faces);
   return out;
 }
 
 }  // namespace
 
-PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds) {
+void BoundaryMerge::validate() const {
+  if (!(max_skewness >= 0) || std::isinf(max_skewness))
+    throw InputError("the boundary skewness limit must be >= 0 (got " + std::to_string(max_skewness) + ")");
+  if (!(feature_angle >= 0 && feature_angle < 90))
+    throw InputError("the feature angle must be in [0, 90) degrees (got " + std::to_string(feature_angle) + ")");
+}
+
+PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const BoundaryMerge& merge) {
+  merge.validate();
   const RestrictedDiagram rvd(region, seeds);
-  const VoiTopology voi(region.domain);
+  std::optional<BoundaryFacets> facets;
+  if (region.domain) facets.emplace(*region.domain);
+  const VoiTopology voi{region.domain, facets ? &*facets : nullptr};
   const int n = rvd.size();
   std::vector<CellPolygons> cells(n);
   parallel_for(n, [&](std::size_t i) {
     thread_local std::vector<ConvexCell> pieces;
     rvd.cell(static_cast<int>(i), pieces);
-    cells[i] = cell_polygons(static_cast<int>(i), pieces, voi);
+    cells[i] = cell_polygons(static_cast<int>(i), pieces, voi, merge);
   });
 
   PolyMesh mesh;
@@ -178,6 +362,8 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds) {
   for (int i = 0; i < n; ++i)
     if (!cells[i].polygon.empty()) {
       cell_of[i] = mesh.cell_count();
+      mesh.merged_boundary_faces += cells[i].merged_faces;
+      mesh.merge_volume += cells[i].merge_volume;
       mesh.cell_seed.push_back(i);
       int reg = 0;
       if (region.domain) {
@@ -202,7 +388,7 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds) {
         plane = static_cast<int>(poly.tag.id());
         label = !region.domain ? 0
                 : poly.tag.kind() == PlaneKind::Wall ? region.domain->wall_label(plane)
-                                                     : region.domain->facet_label(plane);
+                                                     : facets->label(plane);
       }
       for (int v : poly.vertex) {
         const auto [it, fresh] = point_of.emplace(cp.key[v], static_cast<int>(mesh.points.size()));

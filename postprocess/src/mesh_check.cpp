@@ -98,6 +98,11 @@ ShapeCheck check_shapes(const PolyMesh& mesh, double rel_tol) {
     }
   }
   for (int f = 0; f < mesh.face_count(); ++f) {
+    if (mesh.neighbour[f] < 0) {
+      r.max_boundary_warp = std::max(r.max_boundary_warp, face_warp[f]);
+      r.warped_boundary_faces += face_warp[f] > rel_tol;
+      continue;
+    }
     r.max_warp = std::max(r.max_warp, face_warp[f]);
     if (face_warp[f] > rel_tol) {
       ++r.warped_faces;

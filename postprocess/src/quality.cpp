@@ -33,10 +33,11 @@ struct Accumulator {
   }
 };
 
-// checkMesh's skewness (OpenFOAM primitiveMeshTools::faceSkewness and
-// boundaryFaceSkewness): the distance from the face centre to where the line
-// between the cell centres crosses the face, over the face's extent that way.
-double skewness(const PolyMesh& mesh, int f, const Vec3& fc, const Vec3& area, const Vec3& own, const Vec3* nei) {
+}  // namespace
+
+// OpenFOAM primitiveMeshTools::faceSkewness and boundaryFaceSkewness.
+double face_skewness(const std::vector<Vec3>& points, const int* loop, int n, const Vec3& fc, const Vec3& area,
+                     const Vec3& own, const Vec3* nei) {
   const Vec3 cpf = fc - own;
   Vec3 d;
   double floor;
@@ -44,18 +45,16 @@ double skewness(const PolyMesh& mesh, int f, const Vec3& fc, const Vec3& area, c
     d = *nei - own;
     floor = 0.2 * d.norm();
   } else {
-    const Vec3 n = area / (area.norm() + kTiny);
-    d = n * n.dot(cpf);
+    const Vec3 normal = area / (area.norm() + kTiny);
+    d = normal * normal.dot(cpf);
     floor = 0.4 * d.norm();
   }
   const Vec3 sv = cpf - (area.dot(cpf) / (area.dot(d) + 1e-150)) * d;
   const Vec3 dir = sv / (sv.norm() + 1e-150);
   double extent = floor + 1e-150;
-  for (int k = 0; k < mesh.face_size(f); ++k) extent = std::max(extent, std::abs(dir.dot(mesh.points[mesh.face_begin(f)[k]] - fc)));
+  for (int k = 0; k < n; ++k) extent = std::max(extent, std::abs(dir.dot(points[loop[k]] - fc)));
   return sv.norm() / extent;
 }
-
-}  // namespace
 
 Quality assess_quality(const PolyMesh& mesh, const std::vector<Vec3>& seeds) {
   const int nc = mesh.cell_count(), nf = mesh.face_count();
@@ -90,11 +89,11 @@ Quality assess_quality(const PolyMesh& mesh, const std::vector<Vec3>& seeds) {
       const Vec3& cn = moments[nb].centroid;
       q.nonortho = degrees_between(cn - co, area);
       if (!seeds.empty()) q.nonortho_seed = degrees_between(seeds[mesh.cell_seed[nb]] - seeds[mesh.cell_seed[o]], area);
-      q.skew = skewness(mesh, f, fc, area, co, &cn);
+      q.skew = face_skewness(mesh.points, loop, n, fc, area, co, &cn);
       const double vo = moments[o].volume, vn = moments[nb].volume;
       q.ratio = std::max(vo, vn) / (std::min(vo, vn) + kTiny);
     } else {
-      q.skew = skewness(mesh, f, fc, area, moments[o].centroid, nullptr);
+      q.skew = face_skewness(mesh.points, loop, n, fc, area, moments[o].centroid, nullptr);
     }
   });
 

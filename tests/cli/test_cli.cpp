@@ -107,6 +107,9 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
   check_rejected("--case nope", "unknown case");
   check_rejected("--method nope", "unknown method");
   check_rejected("--frobnicate 3", "frobnicate");
+  check_rejected("--boundary-skewness -1", "boundary skewness limit");
+  check_rejected("--boundary-skewness 2 --feature-angle 95", "feature angle");
+  check_rejected("--boundary-skewness 2 --sliver-face 0.01", "cannot be combined");
   check_rejected("--seeds-in " + write_file("bad.xyz", "0 0 0\n1 x 2\n"), "bad.xyz:2");
 }
 
@@ -114,7 +117,8 @@ TEST_CASE("--help documents every option") {
   const Outcome o = run("run --help");
   CHECK(o.code == 0);
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
-                          "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "test5-constant", "BD"})
+                          "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "--boundary-skewness",
+                          "--feature-angle", "test5-constant", "BD"})
     CHECK(o.out.find(opt) != std::string::npos);
 }
 
@@ -138,7 +142,7 @@ TEST_CASE("check accepts the meshes run writes (VTU, ASCII and binary OpenFOAM) 
   REQUIRE(run(common + "--out " + mesh + " --sliver-face 0.005 --tiny-edge 0.02").code == 0);
   const Outcome welded = run("check " + mesh);
   CHECK(welded.code == 1);
-  CHECK(welded.out.find("planar faces         NO") != std::string::npos);
+  CHECK(welded.out.find("planar inner faces   NO") != std::string::npos);
   CHECK(run("check " + mesh + " --tolerance 0.1").code == 0);
 }
 

@@ -170,5 +170,5 @@ TEST_CASE("Medit triangle references become surface labels") {
   int labelled = 0;
   for (int l : d.boundary_labels()) labelled += l == 5;
   CHECK(labelled == 1);
-  CHECK(d.facet_count() == 4);
+  CHECK(d.boundary_labels().size() == 4);
 }

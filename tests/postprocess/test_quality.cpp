@@ -4,6 +4,7 @@
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/postprocess/boundary_facets.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/cell_geometry.hpp"
 #include "cvtmesh/postprocess/clean_mesh.hpp"
@@ -94,7 +95,7 @@ TEST_CASE("cell moments of a shifted unit cube: volume 1, centroid, second momen
 
 TEST_CASE("merged boundary facets: one face per cell and planar facet of the torus") {
   const Domain torus = make_torus(1.0, 0.4);
-  CHECK(torus.facet_count() == 48 * 16);  // the planar quads of its surface
+  CHECK(BoundaryFacets(torus).count() == 48 * 16);  // the planar quads of its surface
   const auto seeds = sample_seeds(torus, make_field("iso", torus), 300, 11);
   const PolyMesh mesh = build_mesh(Region::voi(torus), seeds);
   std::set<std::pair<int, int>> seen;

@@ -17,6 +17,7 @@
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/solver.hpp"
 #include "cvtmesh/merge/merge.hpp"
+#include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/clean_mesh.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
 #include "cvtmesh/postprocess/quality.hpp"
@@ -45,6 +46,11 @@ struct Options {
   /// Off by default: the exact diagram has planar faces orthogonal to the seed
   /// vectors, which welding gives up for larger smallest faces and edges.
   CleanOptions clean;
+  /// Both methods: merging of the small boundary faces where cells barely
+  /// cross a bend of a faceted curved surface (see BoundaryMerge). Off by
+  /// default: the mesh then tiles the VOI exactly with planar faces.
+  /// Cannot be combined with welding, which keeps points on planar facets.
+  BoundaryMerge boundary;
   /// Throws InputError naming the first invalid option.
   void validate() const;
 };
@@ -61,6 +67,8 @@ struct Report {
   int seeds = 0, cells = 0, p = 2, threads = 0;
   double energy = 0;
   double domain_volume = 0, cells_volume = 0;
+  int merged_boundary_faces = 0;
+  double merge_volume = 0;  ///< cells_volume - domain_volume caused by those merges
   bool valid = false;  ///< the mesh tiles the VOI and every cell is closed
   double wall_seconds = 0;
   int iterations = 0, evaluations = 0;

@@ -42,20 +42,11 @@ class Domain {
   /// Boundary triangles, oriented outwards, with their global face id.
   const std::vector<std::array<int, 3>>& boundary_triangles() const { return boundary_tri_; }
   const std::vector<int>& boundary_face_ids() const { return boundary_face_id_; }
-  /// Boundary triangles grouped into planar facets: edge-adjacent coplanar
-  /// triangles with the same surface label share one facet. -1 for inner faces.
-  int face_facet(int f) const { return face_facet_[f]; }
-  int facet_count() const { return facet_count_; }
-  int facet_label(int k) const { return facet_label_[k]; }
   /// The surface label of each boundary triangle (0 where the input gave none).
   const std::vector<int>& boundary_labels() const { return boundary_label_; }
   /// Names of surface labels, where the input gave them (Gmsh physical names).
   const std::map<int, std::string>& label_names() const { return label_name_; }
   void name_labels(std::map<int, std::string> names) { label_name_ = std::move(names); }
-  /// An edge between two boundary triangles of different facets.
-  bool is_crease(int a, int b) const;
-  /// A boundary point on a crease (a corner of a facet's outline).
-  bool is_crease_point(int v) const { return crease_point_[v]; }
 
   const Box& bounding_box() const { return bbox_; }
   double volume() const { return volume_; }
@@ -76,7 +67,7 @@ class Domain {
  private:
   void validate_and_index();
   void find_walls();
-  void find_facets(const std::vector<SurfaceLabel>& surface_labels);
+  void find_labels(const std::vector<SurfaceLabel>& surface_labels);
 
   std::string source_;
   std::vector<Vec3> point_;
@@ -89,12 +80,7 @@ class Domain {
   std::vector<int> boundary_face_id_;
   std::vector<int> boundary_label_;
   std::map<int, std::string> label_name_;
-  std::vector<int> face_facet_;
-  int facet_count_ = 0;
-  std::vector<int> facet_label_;
   std::vector<int> wall_label_;
-  std::vector<std::pair<int, int>> crease_edge_;  // sorted pairs, sorted
-  std::vector<char> crease_point_;
   Box bbox_;
   double volume_ = 0;
   std::vector<Plane> wall_;

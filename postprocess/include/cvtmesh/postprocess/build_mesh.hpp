@@ -12,7 +12,22 @@
 
 namespace cvtmesh {
 
+/// Merging of the skewed boundary faces a cell gets where it barely reaches
+/// across a bend of a faceted curved surface. Such a face is small and far
+/// from its cell's centre, so finite-volume codes see it as highly skewed
+/// (checkMesh divides the centre's lateral offset by the face's extent).
+/// Merged with a neighbouring boundary face of the same cell, it becomes part
+/// of one slightly warped face; points stay where they are, only the face's
+/// fan spans the bend, so the mesh's volume differs from the VOI's by
+/// PolyMesh::merge_volume.
+struct BoundaryMerge {
+  double max_skewness = 0;    ///< merge boundary faces more skewed than this (checkMesh's measure); 0 = off
+  double feature_angle = 30;  ///< merge only across bends of at most this many degrees
+  /// Throws InputError for a negative or infinite limit or an angle outside [0, 90).
+  void validate() const;
+};
+
 /// seeds: N points. Returns one cell per seed whose restricted cell is not empty.
-PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds);
+PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const BoundaryMerge& merge = {});
 
 }  // namespace cvtmesh

@@ -27,9 +27,12 @@ struct ShapeCheck {
   /// its internal faces even where a concave VOI boundary cuts it.)
   int non_convex_cells = 0;
   int concave_boundary_cells = 0;  ///< a point beyond one of its boundary faces: the VOI is concave there
-  int warped_faces = 0;       ///< a point off its face's plane
+  int warped_faces = 0;       ///< an internal face with a point off its plane
+  /// Boundary faces with a point off their plane: expected only where faces
+  /// were merged across bends of a curved surface (BoundaryMerge).
+  int warped_boundary_faces = 0;
   int open_boundary_edges = 0;  ///< boundary edges not met once each way by boundary faces
-  double max_concavity = 0, max_warp = 0;
+  double max_concavity = 0, max_warp = 0, max_boundary_warp = 0;
   std::vector<std::string> problems;
 };
 

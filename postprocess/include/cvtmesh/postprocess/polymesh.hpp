@@ -25,6 +25,13 @@ struct PolyMesh {
   std::vector<int> cell_seed;  ///< #cells: the seed each cell belongs to
   std::vector<int> cell_region;  ///< #cells: the VOI region id (0 without one)
   std::map<int, std::string> label_name;  ///< names of surface labels, where the VOI has them
+  /// Boundary faces merged across bends of the surface (see BoundaryMerge),
+  /// and the cells' volume minus the VOI's that this causes (0 without merges).
+  int merged_boundary_faces = 0;
+  double merge_volume = 0;
+  /// The cells' volume minus the VOI's: non-zero only where boundary faces
+  /// were merged across bends of the surface (a feature angle above 0).
+  double smoothing_volume = 0;
 
   int cell_count() const { return static_cast<int>(cell_seed.size()); }
   int face_count() const { return static_cast<int>(owner.size()); }

@@ -31,6 +31,13 @@ struct Quality {
   std::vector<CellArray> cell_data;
 };
 
+/// checkMesh's skewness of a face (loop of n point indices, centre fc, area
+/// vector): the distance from its centre to where the line between the cell
+/// centres crosses it, over the face's extent that way. A boundary face
+/// (nei = nullptr) uses the owner centre's projection onto the face instead.
+double face_skewness(const std::vector<Vec3>& points, const int* loop, int n, const Vec3& fc, const Vec3& area,
+                     const Vec3& own, const Vec3* nei);
+
 /// seeds: the seeds the cells belong to (mesh.cell_seed indexes them); when
 /// empty (a mesh read from a file), the seed-based non-orthogonality is left out.
 Quality assess_quality(const PolyMesh& mesh, const std::vector<Vec3>& seeds);
