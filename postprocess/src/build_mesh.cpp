@@ -333,6 +333,32 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
   return out;
 }
 
+// Removes the faces not kept, and the points only they used.
+void remove_faces(PolyMesh& mesh, const std::vector<char>& keep) {
+  PolyMesh out;
+  std::vector<int> point_id(mesh.points.size(), -1);
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    if (!keep[f]) continue;
+    for (int k = 0; k < mesh.face_size(f); ++k) {
+      int& id = point_id[mesh.face_begin(f)[k]];
+      if (id < 0) id = static_cast<int>(out.points.size()), out.points.push_back(mesh.points[mesh.face_begin(f)[k]]);
+      out.face_points.push_back(id);
+    }
+    out.face_offset.push_back(static_cast<int>(out.face_points.size()));
+    out.owner.push_back(mesh.owner[f]);
+    out.neighbour.push_back(mesh.neighbour[f]);
+    out.face_plane.push_back(mesh.face_plane[f]);
+    out.face_label.push_back(mesh.face_label[f]);
+  }
+  mesh.points = std::move(out.points);
+  mesh.face_points = std::move(out.face_points);
+  mesh.face_offset = std::move(out.face_offset);
+  mesh.owner = std::move(out.owner);
+  mesh.neighbour = std::move(out.neighbour);
+  mesh.face_plane = std::move(out.face_plane);
+  mesh.face_label = std::move(out.face_label);
+}
+
 }  // namespace
 
 void BoundaryMerge::validate() const {
@@ -349,21 +375,32 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const 
   if (region.domain) facets.emplace(*region.domain);
   const VoiTopology voi{region.domain, facets ? &*facets : nullptr};
   const int n = rvd.size();
-  std::vector<CellPolygons> cells(n);
-  parallel_for(n, [&](std::size_t i) {
-    thread_local std::vector<ConvexCell> pieces;
-    rvd.cell(static_cast<int>(i), pieces);
-    cells[i] = cell_polygons(static_cast<int>(i), pieces, voi, merge);
-  });
-
   PolyMesh mesh;
   if (region.domain) mesh.label_name = region.domain->label_names();
+  // Cells are built in parallel a block at a time, so that only one block's
+  // polygons are held, and welded in seed order (deterministic). Each interior
+  // face is emitted by its lower seed, the neighbour recorded as a seed id
+  // until every cell is numbered.
+  constexpr int kBlock = 1 << 14;
   std::vector<int> cell_of(n, -1);
-  for (int i = 0; i < n; ++i)
-    if (!cells[i].polygon.empty()) {
-      cell_of[i] = mesh.cell_count();
-      mesh.merged_boundary_faces += cells[i].merged_faces;
-      mesh.merge_volume += cells[i].merge_volume;
+  std::unordered_map<Key, int, KeyHash> point_of;
+  std::vector<CellPolygons> cells;
+  for (int first = 0; first < n; first += kBlock) {
+    const int count = std::min(kBlock, n - first);
+    cells.assign(count, CellPolygons{});
+    parallel_for(count, [&](std::size_t k) {
+      thread_local std::vector<ConvexCell> pieces;
+      const int i = first + static_cast<int>(k);
+      rvd.cell(i, pieces);
+      cells[k] = cell_polygons(i, pieces, voi, merge);
+    });
+    for (int k = 0; k < count; ++k) {
+      const int i = first + k;
+      const CellPolygons& cp = cells[k];
+      if (cp.polygon.empty()) continue;
+      const int c = cell_of[i] = mesh.cell_count();
+      mesh.merged_boundary_faces += cp.merged_faces;
+      mesh.merge_volume += cp.merge_volume;
       mesh.cell_seed.push_back(i);
       int reg = 0;
       if (region.domain) {
@@ -371,37 +408,39 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const 
         if (t >= 0) reg = region.domain->tet_region()[t];
       }
       mesh.cell_region.push_back(reg);
-    }
-  // Weld in seed order (deterministic); each interior face is emitted by its
-  // lower cell, so both cells reference the same face.
-  std::unordered_map<Key, int, KeyHash> point_of;
-  for (int i = 0; i < n; ++i) {
-    const int c = cell_of[i];
-    if (c < 0) continue;
-    const CellPolygons& cp = cells[i];
-    for (const Polygon& poly : cp.polygon) {
-      int nb = -1, plane = -1, label = -1;
-      if (poly.tag.kind() == PlaneKind::Bisector) {
-        nb = cell_of[poly.tag.id()];
-        if (nb < c) continue;  // emitted by the neighbour, or the neighbour vanished
-      } else {
-        plane = static_cast<int>(poly.tag.id());
-        label = !region.domain ? 0
-                : poly.tag.kind() == PlaneKind::Wall ? region.domain->wall_label(plane)
-                                                     : facets->label(plane);
+      for (const Polygon& poly : cp.polygon) {
+        int nb = -1, plane = -1, label = -1;
+        if (poly.tag.kind() == PlaneKind::Bisector) {
+          nb = static_cast<int>(poly.tag.id());
+          if (nb < i) continue;  // emitted by the neighbour (or the neighbour vanished)
+        } else {
+          plane = static_cast<int>(poly.tag.id());
+          label = !region.domain ? 0
+                  : poly.tag.kind() == PlaneKind::Wall ? region.domain->wall_label(plane)
+                                                       : facets->label(plane);
+        }
+        for (int v : poly.vertex) {
+          const auto [it, fresh] = point_of.emplace(cp.key[v], static_cast<int>(mesh.points.size()));
+          if (fresh) mesh.points.push_back(cp.position[v]);
+          mesh.face_points.push_back(it->second);
+        }
+        mesh.face_offset.push_back(static_cast<int>(mesh.face_points.size()));
+        mesh.owner.push_back(c);
+        mesh.neighbour.push_back(nb);
+        mesh.face_plane.push_back(plane);
+        mesh.face_label.push_back(label);
       }
-      for (int v : poly.vertex) {
-        const auto [it, fresh] = point_of.emplace(cp.key[v], static_cast<int>(mesh.points.size()));
-        if (fresh) mesh.points.push_back(cp.position[v]);
-        mesh.face_points.push_back(it->second);
-      }
-      mesh.face_offset.push_back(static_cast<int>(mesh.face_points.size()));
-      mesh.owner.push_back(c);
-      mesh.neighbour.push_back(nb);
-      mesh.face_plane.push_back(plane);
-      mesh.face_label.push_back(label);
     }
   }
+  std::vector<char> keep(mesh.face_count(), 1);
+  bool dropped = false;
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    int& nb = mesh.neighbour[f];
+    if (nb < 0) continue;
+    nb = cell_of[nb];
+    if (nb < 0) keep[f] = 0, dropped = true;  // the neighbour's cell vanished (rounding): it never emits this face
+  }
+  if (dropped) remove_faces(mesh, keep);
   return mesh;
 }
 
