@@ -77,6 +77,18 @@ void clip_to_box(Vector& d, const Vector& x, const Box& bounds) {
   }
 }
 
+// The same for balls: x_i + alpha d_i stays within its ball for alpha <= 2.
+void clip_to_balls(Vector& d, const Vector& x, const Balls& balls) {
+  for (Eigen::Index i = 0; i < d.size() / 3; ++i) {
+    const Vec3 di = d.segment<3>(3 * i), e = x.segment<3>(3 * i) - balls.centre[i];
+    const double a = di.squaredNorm(), b = e.dot(di), c = e.squaredNorm() - balls.radius[i] * balls.radius[i];
+    if (a == 0) continue;
+    // Largest t with |e + t d|^2 <= r^2: the positive root of a t^2 + 2 b t + c.
+    const double t = c >= 0 ? 0.0 : (-b + std::sqrt(std::max(0.0, b * b - a * c))) / a;
+    if (t < 2) d.segment<3>(3 * i) *= 0.5 * t;
+  }
+}
+
 void clip_to_cells(Vector& d, const Evaluation& ev) {
   double mean = 0;
   int counted = 0;
@@ -183,7 +195,7 @@ Objective full_objective(const Region& region, const LpEnergy& energy) {
 
 StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const Box& bounds, int p,
                     const SolverOptions& options, double step_tolerance,
-                    const std::function<void(const IterationRecord&)>& record) {
+                    const std::function<void(const IterationRecord&)>& record, const Balls* balls) {
   StageResult result;
   Vector x = flatten(seeds);
   Evaluation ev = objective(seeds);
@@ -213,12 +225,14 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
     Vector d = -r;
     clip_to_cells(d, ev);
     clip_to_box(d, x, bounds);
+    if (balls) clip_to_balls(d, x, *balls);
     double df0 = g.dot(d);
     if (!(df0 < 0)) {  // not a descent direction: fall back to the preconditioned gradient
       pairs.clear();
       d = -apply_blocks(h0, g);
       clip_to_cells(d, ev);
       clip_to_box(d, x, bounds);
+      if (balls) clip_to_balls(d, x, *balls);
       df0 = g.dot(d);
     }
     LineSearch ls{objective, x, d, ev.energy, df0};

@@ -37,14 +37,21 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   SolverOptions local = solver;
   local.max_iterations = options.max_iterations;
   double last = before;
+  // The balls are enforced on every step (each seed's step is shortened to
+  // stay inside its ball) rather than through the penalty alone: with balls of
+  // a few hundredths of the spacing, penalised steps left them at once, the
+  // line search backtracked and the projection below undid most of the gain.
+  Balls balls;
+  balls.centre = x;
+  for (double r : junction.ball_radius) balls.radius.push_back(r * (1 - 1e-9));
   const StageResult r = descend(x, restricted, parent, solver.p, local, solver.tolerance * h,
-                                [&](const IterationRecord& rec) { last = rec.energy; });
+                                [&](const IterationRecord& rec) { last = rec.energy; }, &balls);
   report.iterations += r.iterations;
   report.evaluations += r.evaluations + 1;
   report.energy_after = last;
-  // The penalty is soft: a seed that ended outside its ball is brought back
-  // onto it, so that the Delaunay tetrahedra without a junction seed, and
-  // with them every cell beyond V1, stay exactly as they were.
+  // A seed outside its ball (by rounding) is brought back onto it, so that the
+  // Delaunay tetrahedra without a junction seed, and with them every cell
+  // beyond V1, stay exactly as they were.
   bool projected = false;
   for (std::size_t m = 0; m < junction.moving.size(); ++m) {
     const Vec3& x0 = seeds[junction.moving[m]];

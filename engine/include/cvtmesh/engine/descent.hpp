@@ -25,11 +25,18 @@ struct StageResult {
 /// (in Evaluation::cell[i].hessian) of the moving points.
 using Objective = std::function<Evaluation(const std::vector<Vec3>&)>;
 
+/// Balls that the points may not leave (x_i within radius[i] of centre[i]).
+struct Balls {
+  std::vector<Vec3> centre;
+  std::vector<double> radius;
+};
+
 /// Minimises objective over x (updated in place); no point leaves `bounds`
-/// (the region's bounding box); p labels the records. step_tolerance is absolute.
+/// (the region's bounding box), nor its ball when `balls` is given; p labels
+/// the records. step_tolerance is absolute.
 StageResult descend(std::vector<Vec3>& x, const Objective& objective, const Box& bounds, int p,
                     const SolverOptions& options, double step_tolerance,
-                    const std::function<void(const IterationRecord&)>& record);
+                    const std::function<void(const IterationRecord&)>& record, const Balls* balls = nullptr);
 
 /// The exact method's objective: f_CVT over the whole restricted diagram.
 Objective full_objective(const Region& region, const LpEnergy& energy);
