@@ -191,11 +191,10 @@ struct BoundaryGroup {
 };
 
 // Repeatedly merges the most skewed boundary polygon above merge.max_skewness
-// (or with an inverted pyramid)
-// with the neighbouring boundary polygon (sharing an edge, on facets of the
-// same label that meet at a bend of at most the feature angle) that gives the
-// least skewed simple loop, while that lowers its skewness. Returns the
-// merged faces' volume minus the pieces'.
+// (or with an inverted pyramid) with the neighbouring boundary polygon
+// (sharing an edge, on facets of the same label that meet at a bend of at most
+// the feature angle) that gives the least skewed simple loop, while that
+// lowers its skewness. Returns the merged faces' volume minus the pieces'.
 double merge_skewed_boundary_faces(CellPolygons& cell, const std::vector<char>& interior,
                                    const BoundaryFacets& facets, const BoundaryMerge& merge, int& merged) {
   const double cos_bend = std::cos(merge.feature_angle * M_PI / 180);
