@@ -69,7 +69,7 @@ TEST_CASE("the default run writes a VTU that VTK reads back, and a report") {
                           "\"threads\"", "\"grad_norm\"", "\"shape_ratio\"", "\"history\"", "\"mean\"", "\"std\"",
                           "\"quality\"", "\"non_orthogonality\"", "\"skewness\"", "\"planarity\"",
                           "\"volume_ratio\"", "\"faces_per_cell\"", "\"G\"", "\"min_face_area\"",
-                          "\"min_edge_length\"", "\"cleaning\""})
+                          "\"min_edge_length\"", "\"cleaning\"", "\"boundary_merge\""})
     CHECK(json.find(key) != std::string::npos);
   const std::string check = "/usr/bin/python3 " + std::string(CVTMESH_TEST_SCRIPTS) + "/check_vtu.py " + mesh +
                             " --convex --cells 300 --volume 1 --arrays seed_id,volume,energy,shape_ratio,grad_norm,"

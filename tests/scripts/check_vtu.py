@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Reads a cvtmesh VTU with VTK itself and checks it: no VTK warnings or
-errors, the expected cell count, polyhedral cells whose volumes (by VTK's
-vtkPolyhedron) sum to the expected volume, and the documented cell arrays.
+errors, the expected cell count, polyhedral cells whose volumes sum to the
+expected volume (from the face stream VTK parsed, and by VTK's own
+vtkCellSizeFilter, which must agree with the mesh's `volume` array), and the
+documented cell arrays.
 
 usage: check_vtu.py mesh.vtu [--cells N] [--volume V] [--arrays a,b,c]
 """
@@ -19,6 +21,27 @@ class ErrorObserver:
 
     def __call__(self, obj, event):
         self.messages.append(event)
+
+
+def check_cell_sizes(grid, volume, problems):
+    """vtkCellSizeFilter's volumes: positive, summing to volume, equal to the mesh's `volume` array."""
+    sizes = vtk.vtkCellSizeFilter()
+    sizes.SetInputData(grid)
+    sizes.ComputeVertexCountOff()
+    sizes.ComputeLengthOff()
+    sizes.ComputeAreaOff()
+    sizes.ComputeVolumeOn()
+    sizes.Update()
+    vtk_volume = numpy_support.vtk_to_numpy(sizes.GetOutput().GetCellData().GetArray("Volume"))
+    if (vtk_volume <= 0).any():
+        problems.append(f"vtkCellSizeFilter gives {(vtk_volume <= 0).sum()} cells a non-positive volume")
+    if volume is not None and abs(vtk_volume.sum() - volume) > 1e-8 * volume:
+        problems.append(f"vtkCellSizeFilter volumes sum to {vtk_volume.sum()!r}, expected {volume!r}")
+    ours = grid.GetCellData().GetArray("volume")
+    if ours is not None:
+        diff = np.abs(numpy_support.vtk_to_numpy(ours) - vtk_volume).max()
+        if diff > 1e-9 * vtk_volume.max():
+            problems.append(f"vtkCellSizeFilter and the mesh's volume array differ by up to {diff!r}")
 
 
 def main():
@@ -86,6 +109,13 @@ def main():
         total += vol
     if a.volume is not None and abs(total - a.volume) > 1e-8 * a.volume:
         problems.append(f"VTK volumes sum to {total!r}, expected {a.volume!r}")
+    # VTK's own measure of each polyhedron (Verdict module). Only for convex
+    # cells: VTK 9.1 gets the volume of a cell wrapped around a concave
+    # boundary wrong (0.17% too much on the torus, where the face stream gives
+    # the exact sum).
+    if a.convex:
+        check_cell_sizes(grid, a.volume, problems)
+
     cd = grid.GetCellData()
     for name in filter(None, a.arrays.split(",")):
         arr = cd.GetArray(name)
