@@ -222,17 +222,19 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
       const double beta = pairs[k].second.dot(r) / pairs[k].second.dot(pairs[k].first);
       r += (alpha[k] - beta) * pairs[k].first;
     }
+    // The per-seed trust region, the box and the balls, in that order.
+    auto constrain = [&](Vector& dir) {
+      clip_to_cells(dir, ev);
+      clip_to_box(dir, x, bounds);
+      if (balls) clip_to_balls(dir, x, *balls);
+    };
     Vector d = -r;
-    clip_to_cells(d, ev);
-    clip_to_box(d, x, bounds);
-    if (balls) clip_to_balls(d, x, *balls);
+    constrain(d);
     double df0 = g.dot(d);
     if (!(df0 < 0)) {  // not a descent direction: fall back to the preconditioned gradient
       pairs.clear();
       d = -apply_blocks(h0, g);
-      clip_to_cells(d, ev);
-      clip_to_box(d, x, bounds);
-      if (balls) clip_to_balls(d, x, *balls);
+      constrain(d);
       df0 = g.dot(d);
     }
     LineSearch ls{objective, x, d, ev.energy, df0};

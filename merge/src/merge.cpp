@@ -56,7 +56,7 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   for (std::size_t m = 0; m < junction.moving.size(); ++m) {
     const Vec3& x0 = seeds[junction.moving[m]];
     const Vec3 d = x[m] - x0;
-    const double radius = junction.ball_radius[m] * (1 - 1e-9);
+    const double radius = balls.radius[m];
     projected |= d.norm() > radius;
     seeds[junction.moving[m]] = d.norm() > radius ? Vec3(x0 + d * (radius / d.norm())) : x[m];
   }

@@ -118,23 +118,16 @@ int chain_loops(const std::vector<std::pair<int, int>>& e, PlaneTag tag, const s
   return loops;
 }
 
-// Area vector and divergence flux int x.n dA / 3 (relative to o) of a loop
-// fanned from the mean of its points, as cell_geometry fans faces.
-struct Fan {
-  Vec3 area = Vec3::Zero();
-  double flux = 0;
-};
-Fan fan(const std::vector<int>& loop, const std::vector<Vec3>& position, const Vec3& o) {
+// Divergence flux int x.n dA / 3 (relative to o) of a loop fanned from the
+// mean of its points, as cell_geometry fans faces.
+double fan_flux(const std::vector<int>& loop, const std::vector<Vec3>& position, const Vec3& o) {
   Vec3 m = Vec3::Zero();
   for (int v : loop) m += position[v];
   m /= static_cast<double>(loop.size());
-  Fan r;
-  for (std::size_t k = 0; k < loop.size(); ++k) {
-    const Vec3 &a = position[loop[k]], &b = position[loop[(k + 1) % loop.size()]];
-    r.area += 0.5 * (a - m).cross(b - m);
-    r.flux += (m - o).dot((a - o).cross(b - o)) / 6.0;
-  }
-  return r;
+  double flux = 0;
+  for (std::size_t k = 0; k < loop.size(); ++k)
+    flux += (m - o).dot((position[loop[k]] - o).cross(position[loop[(k + 1) % loop.size()]] - o)) / 6.0;
+  return flux;
 }
 
 // Whether a loop, seen along its area vector, is a simple polygon: no two
@@ -246,8 +239,9 @@ double merge_skewed_boundary_faces(CellPolygons& cell, const std::vector<char>& 
       });
       std::vector<Polygon> joined;
       if (!touching || chain_loops(e, cell.polygon[groups[h].polygon].tag, interior, joined) != 1) continue;
-      const Fan whole = fan(joined[0].vertex, cell.position, o);
-      if (!simple_loop(joined[0].vertex, cell.position, whole.area)) continue;
+      const auto& loop = joined[0].vertex;
+      if (!simple_loop(loop, cell.position, loop_area(cell.position, loop.data(), static_cast<int>(loop.size()))))
+        continue;
       const double skew = skewness(joined[0].vertex);
       if (skew < best_skew) best = static_cast<int>(h), best_skew = skew, best_loop = std::move(joined[0]);
     }
@@ -256,8 +250,9 @@ double merge_skewed_boundary_faces(CellPolygons& cell, const std::vector<char>& 
       continue;
     }
     Polygon& kept = cell.polygon[groups[best].polygon];
-    volume_change += fan(best_loop.vertex, cell.position, o).flux - fan(cell.polygon[groups[g].polygon].vertex, cell.position, o).flux -
-                     fan(kept.vertex, cell.position, o).flux;
+    volume_change += fan_flux(best_loop.vertex, cell.position, o) -
+                     fan_flux(cell.polygon[groups[g].polygon].vertex, cell.position, o) -
+                     fan_flux(kept.vertex, cell.position, o);
     kept = std::move(best_loop);
     cell.polygon[groups[g].polygon].vertex.clear();
     groups[best].skewness = best_skew;

@@ -13,7 +13,7 @@
 // rho itself. Leaves keep their seed counts, so the shares must be those of
 // the optimum: with rho, a dense core gets rho / rho^(3/7) too many seeds at
 // p = 4, and on BD with 16 leaves the leaves' energy was 1.29 times the exact
-// method's (1.01 with the seed density).
+// method's (0.985 with the seed density).
 #pragma once
 #include <cstdint>
 #include <vector>
