@@ -15,6 +15,20 @@ Field::Field(std::string name, Scalar rho, Frame frame, Magnitudes mu)
 Field::Field(std::string name, Scalar rho, Matrix M)
     : name_(std::move(name)), rho_(std::move(rho)), matrix_(std::move(M)) {}
 
+namespace {
+// rho^(1/p) by square and cube roots for the usual p (under half the time of
+// std::pow, which dominated the field's cost at every cubature point).
+double root(double rho, int p) {
+  switch (p) {
+    case 2: return std::sqrt(rho);
+    case 4: return std::sqrt(std::sqrt(rho));
+    case 6: return std::cbrt(std::sqrt(rho));
+    case 8: return std::sqrt(std::sqrt(std::sqrt(rho)));
+    default: return std::pow(rho, 1.0 / p);
+  }
+}
+}  // namespace
+
 FieldSample Field::sample(const Vec3& y, int p) const {
   FieldSample s;
   s.rho = rho_(y);
@@ -23,7 +37,7 @@ FieldSample Field::sample(const Vec3& y, int p) const {
     return s;
   }
   const Vec3 mu = mu_(y);
-  const double scale = (s.rho == 1.0 ? 1.0 : std::pow(s.rho, 1.0 / p)) / mu.maxCoeff();  // eq. (10)
+  const double scale = (s.rho == 1.0 ? 1.0 : root(s.rho, p)) / mu.maxCoeff();  // eq. (10)
   s.M = (scale * mu).asDiagonal() * frame_(y);
   return s;
 }

@@ -66,43 +66,64 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
   root.seeds = total_seeds;
   root.weight = vegas_integrate(box, weight, options.vegas_calls, options.seed);
   tree.node.push_back(root);
-  // Breadth-first: node ids grow with depth, children after their parent.
-  for (std::size_t n = 0; n < tree.node.size(); ++n) {
-    const KdNode nd = tree.node[n];
-    if (nd.depth >= options.max_depth || nd.seeds <= 1.5 * options.leaf_seeds || nd.seeds < 2) continue;
-    struct Cut {
-      double t, ratio;
-    } cut[3];
-    const std::uint64_t seed = options.seed + 7919 * (n + 1);
-    parallel_for(3, [&](std::size_t axis) {
-      const int a = static_cast<int>(axis);
+  // Level by level: the cuts of one level are searched concurrently (three
+  // axes per node), then the children are appended in their parents' order, so
+  // that node ids, random seeds and the tree do not depend on the thread count.
+  struct Cut {
+    double t = 0, ratio = 0;
+    Estimate weight[2];
+  };
+  for (std::size_t begin = 0, end = 1; begin < end; begin = end, end = tree.node.size()) {
+    std::vector<std::size_t> open;
+    for (std::size_t n = begin; n < end; ++n) {
+      const KdNode& nd = tree.node[n];
+      if (nd.depth < options.max_depth && nd.seeds > 1.5 * options.leaf_seeds && nd.seeds >= 2) open.push_back(n);
+    }
+    std::vector<Cut> cut(3 * open.size());
+    parallel_for(cut.size(), [&](std::size_t k) {
+      const std::size_t n = open[k / 3];
+      const int a = static_cast<int>(k % 3);
+      const KdNode& nd = tree.node[n];
+      const std::uint64_t seed = options.seed + 7919 * (n + 1);
       auto left = [&](double t) { return vegas_integrate(half(nd.box, a, t, 0), weight, options.vegas_calls, seed); };
       auto delta = [&](double t) { return std::abs(nd.weight.value - 2 * left(t).value); };  // eq. (7)
       const double lo = nd.box.lo[a], hi = nd.box.hi[a];
       const double t = golden_section(delta, lo, hi, options.relative_tolerance * (hi - lo));
-      cut[axis] = {t, std::max(box_shape_ratio(half(nd.box, a, t, 0)), box_shape_ratio(half(nd.box, a, t, 1)))};
+      cut[k].t = t;
+      cut[k].ratio = std::max(box_shape_ratio(half(nd.box, a, t, 0)), box_shape_ratio(half(nd.box, a, t, 1)));
     }, 1);
-    int best = 0;
-    for (int a = 1; a < 3; ++a)
-      if (cut[a].ratio < cut[best].ratio) best = a;
-    for (int side = 0; side < 2; ++side) {
-      KdNode ch;
-      ch.box = half(nd.box, best, cut[best].t, side);
-      ch.depth = nd.depth + 1;
-      ch.parent = static_cast<int>(n);
-      // Each child's weight gets its own estimate, so that its error bar is its own.
-      ch.weight = vegas_integrate(ch.box, weight, options.vegas_calls, seed + 1 + side);
-      tree.node[n].child[side] = static_cast<int>(tree.node.size());
-      tree.node.push_back(ch);
+    std::vector<int> best(open.size(), 0);
+    for (std::size_t m = 0; m < open.size(); ++m)
+      for (int a = 1; a < 3; ++a)
+        if (cut[3 * m + a].ratio < cut[3 * m + best[m]].ratio) best[m] = a;
+    // Each child's weight gets its own estimate, so that its error bar is its own.
+    parallel_for(2 * open.size(), [&](std::size_t k) {
+      const std::size_t m = k / 2, n = open[m];
+      const int side = static_cast<int>(k % 2);
+      Cut& c = cut[3 * m + best[m]];
+      c.weight[side] = vegas_integrate(half(tree.node[n].box, best[m], c.t, side), weight, options.vegas_calls,
+                                       options.seed + 7919 * (n + 1) + 1 + side);
+    }, 1);
+    for (std::size_t m = 0; m < open.size(); ++m) {
+      const std::size_t n = open[m];
+      const Cut& c = cut[3 * m + best[m]];
+      const KdNode nd = tree.node[n];
+      // eq. (8): seeds in proportion to the weights.
+      int s0 = static_cast<int>(std::lround(nd.seeds * c.weight[0].value / (c.weight[0].value + c.weight[1].value)));
+      s0 = std::min(std::max(s0, 1), nd.seeds - 1);
+      for (int side = 0; side < 2; ++side) {
+        KdNode ch;
+        ch.box = half(nd.box, best[m], c.t, side);
+        ch.depth = nd.depth + 1;
+        ch.parent = static_cast<int>(n);
+        ch.weight = c.weight[side];
+        ch.seeds = side == 0 ? s0 : nd.seeds - s0;
+        tree.node[n].child[side] = static_cast<int>(tree.node.size());
+        tree.node.push_back(ch);
+      }
+      tree.node[n].axis = best[m];
+      tree.node[n].cut = c.t;
     }
-    // eq. (8): seeds in proportion to the weights.
-    KdNode& c0 = tree.node[tree.node[n].child[0]];
-    KdNode& c1 = tree.node[tree.node[n].child[1]];
-    c0.seeds = static_cast<int>(std::lround(nd.seeds * c0.weight.value / (c0.weight.value + c1.weight.value)));
-    c0.seeds = std::min(std::max(c0.seeds, 1), nd.seeds - 1);
-    c1.seeds = nd.seeds - c0.seeds;
-    tree.node[n].axis = best;
-    tree.node[n].cut = cut[best].t;
   }
   return tree;
 }
