@@ -16,6 +16,10 @@ struct Args {
   std::string case_name;           ///< depths: a --case preset (default BD)
   std::vector<int> depths = {1, 4, 8};
   bool thread_scaling = true;
+  int match_iter = 100;       ///< depths: most iterations to continue the exact method at equal energy (0: skip)
+  int hier_max_iter = -1;     ///< depths: the hierarchical method's --max-iter (-1: the default)
+  int hier_lloyd_iter = -1;   ///< depths: its --lloyd-iter
+  int hier_merge_iter = -1;   ///< depths: its --merge-iter
 };
 
 template <class F>

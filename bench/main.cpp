@@ -14,6 +14,12 @@ int main(int argc, char** argv) {
   depths->add_option("--case", args.case_name, "a cvtmesh --case preset (default BD)");
   depths->add_option("--depths", args.depths, "depths to compare")->capture_default_str();
   depths->add_flag("!--no-thread-scaling", args.thread_scaling, "skip the 1-thread run");
+  depths->add_option("--match-iter", args.match_iter,
+                     "at equal energy: continue the exact method's last stage for at most this many iterations (0: skip)")
+      ->capture_default_str();
+  depths->add_option("--hier-max-iter", args.hier_max_iter, "the hierarchical runs' --max-iter (default: cvtmesh's)");
+  depths->add_option("--hier-lloyd-iter", args.hier_lloyd_iter, "the hierarchical runs' --lloyd-iter");
+  depths->add_option("--hier-merge-iter", args.hier_merge_iter, "the hierarchical runs' --merge-iter");
   for (CLI::App* sub : {core, flat, depths}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the benchmark's)");
     sub->add_option("--p", args.p, "the power p (default: the benchmark's)");
@@ -21,6 +27,10 @@ int main(int argc, char** argv) {
     sub->add_option("--repeats", args.repeats, "timed repetitions, the median is reported")->capture_default_str();
   }
   CLI11_PARSE(app, argc, argv);
+  if (args.match_iter < 0 || args.hier_max_iter < -1 || args.hier_lloyd_iter < -1 || args.hier_merge_iter < -1) {
+    std::cerr << "cvtmesh-bench: error: iteration counts must be >= 0\n";
+    return 2;
+  }
   if (args.repeats < 1) {
     std::cerr << "cvtmesh-bench: error: --repeats must be >= 1\n";
     return 2;

@@ -91,6 +91,7 @@ int run(RunArgs a, const CLI::App& cmd) {
     opt.solver.on_iteration = [](const IterationRecord& r) {
       std::fprintf(stderr, "%-7s p=%-2d iter %4d  energy %.10e  |grad| %.3e  %.2fs\n", r.stage.c_str(), r.p,
                    r.iteration, r.energy, r.grad_norm, r.seconds);
+      return true;
     };
   const Result res = mesh(domain, field, opt);
   if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data);

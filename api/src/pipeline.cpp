@@ -55,6 +55,10 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   report.leaves = hr.report.leaves;
   report.merges = hr.report.merges;
   report.junction_seeds = hr.report.junction_seeds;
+  report.leaf_iterations = hr.report.leaf_iterations;
+  report.leaf_evaluations = hr.report.leaf_evaluations;
+  report.merge_iterations = hr.report.merge_iterations;
+  report.merge_evaluations = hr.report.merge_evaluations;
   report.stage_seconds = {{"split", hr.report.split_seconds},
                           {"leaves", hr.report.leaves_seconds},
                           {"merges", hr.report.merges_seconds},
@@ -163,8 +167,8 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.merged_boundary_faces = out.mesh.merged_boundary_faces;
   r.merge_volume = out.mesh.merge_volume;
   r.valid = check.valid;
-  r.iterations = solved.iterations;
-  r.evaluations = solved.evaluations + 1;
+  r.iterations = solved.iterations + r.leaf_iterations + r.merge_iterations;
+  r.evaluations = solved.evaluations + r.leaf_evaluations + r.merge_evaluations + 1;
   r.status = options.method == "exact" ? to_string(solved.status) : "heuristic";
   std::vector<double> all_grad(out.seeds.size());
   for (std::size_t i = 0; i < out.seeds.size(); ++i) all_grad[i] = ev.gradient[i].norm();

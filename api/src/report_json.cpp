@@ -36,6 +36,8 @@ std::string report_json(const Report& r) {
     j["bounding_box_seeds"] = r.bounding_box_seeds;
     j["removed_seeds"] = r.removed_seeds;
     for (const auto& [stage, sec] : r.stage_seconds) j["stage_seconds"][stage] = sec;
+    j["stage_iterations"] = {{"leaves", r.leaf_iterations}, {"merges", r.merge_iterations}};
+    j["stage_evaluations"] = {{"leaves", r.leaf_evaluations}, {"merges", r.merge_evaluations}};
   }
   for (const QualityStat& q : r.quality) j["quality"][q.name] = {{"mean", q.mean}, {"min", q.min}, {"max", q.max}};
   j["boundary_merge"] = {{"faces_merged", r.merged_boundary_faces}, {"volume_change", r.merge_volume}};

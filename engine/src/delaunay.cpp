@@ -35,23 +35,11 @@ Delaunay triangulate(const std::vector<Vec3>& seeds) {
     pts.emplace_back(K::Point_3(seeds[i].x(), seeds[i].y(), seeds[i].z()), static_cast<int>(i));
   return Delaunay(pts.begin(), pts.end());
 }
-}  // namespace
-
-std::vector<std::array<int, 4>> delaunay_tetrahedra(const std::vector<Vec3>& seeds) {
-  const Delaunay dt = triangulate(seeds);
-  std::vector<std::array<int, 4>> tets;
-  if (dt.dimension() < 3) return tets;
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
-    tets.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
-  return tets;
-}
 
 // Adjacent vertices per vertex, in seed order: one pass that fills the CSR
 // arrays directly (CGAL's finite-edge iterator, which circulates around each
 // edge to skip repeats, is three times slower).
-Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds) {
-  const int n = static_cast<int>(seeds.size());
-  const Delaunay dt = triangulate(seeds);
+Neighbours neighbours_of(const Delaunay& dt, int n) {
   Neighbours nb;
   nb.offset.assign(n + 1, 0);
   if (dt.dimension() < 1) return nb;
@@ -69,6 +57,21 @@ Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds) {
     nb.offset[i + 1] = static_cast<int>(nb.index.size());
   }
   return nb;
+}
+}  // namespace
+
+Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds) {
+  return neighbours_of(triangulate(seeds), static_cast<int>(seeds.size()));
+}
+
+Triangulation delaunay_triangulation(const std::vector<Vec3>& seeds) {
+  const Delaunay dt = triangulate(seeds);
+  Triangulation t;
+  t.neighbours = neighbours_of(dt, static_cast<int>(seeds.size()));
+  if (dt.dimension() < 3) return t;
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    t.tetrahedra.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+  return t;
 }
 
 }  // namespace cvtmesh

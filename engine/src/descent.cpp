@@ -195,7 +195,7 @@ Objective full_objective(const Region& region, const LpEnergy& energy) {
 
 StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const Box& bounds, int p,
                     const SolverOptions& options, double step_tolerance,
-                    const std::function<void(const IterationRecord&)>& record, const Balls* balls) {
+                    const std::function<bool(const IterationRecord&)>& record, const Balls* balls) {
   StageResult result;
   Vector x = flatten(seeds);
   Evaluation ev = objective(seeds);
@@ -263,7 +263,10 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
     }
     ++result.iterations;
     const double disp = max_block_norm(step);
-    record({"descent", p, it, 0, ev.energy, gradient_norm(g), disp});
+    if (!record({"descent", p, it, 0, ev.energy, gradient_norm(g), disp})) {
+      result.status = Termination::Stopped;
+      break;
+    }
     if (disp < step_tolerance) {
       result.status = Termination::Converged;
       break;
@@ -275,12 +278,13 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
 
 StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& field,
                   const SolverOptions& options, double step_tolerance,
-                  const std::function<void(const IterationRecord&)>& record) {
+                  const std::function<bool(const IterationRecord&)>& record) {
   StageResult result;
   result.status = Termination::MaxIterations;
+  // eq. (10) with the identity frame: M = sqrt(rho) I at p = 2, rho evaluated once per point.
   const Field density("density", [&field](const Vec3& y) { return field.density(y); },
-                      [&field](const Vec3& y, int) -> Mat3 { return std::sqrt(field.density(y)) * Mat3::Identity(); });
-  const LpEnergy dens(density, 2, options.cubature_margin);
+                      [](const Vec3&) -> Mat3 { return Mat3::Identity(); }, [](const Vec3&) -> Vec3 { return Vec3::Ones(); });
+  const LpEnergy dens(density, 2, options.cubature_margin, FacetTerms::Cancel);
   for (int it = 1; it <= options.lloyd_iterations; ++it) {
     const Evaluation ev = evaluate(region, dens, seeds);
     ++result.evaluations;
@@ -293,7 +297,10 @@ StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& f
       seeds[i] = target;
     }
     ++result.iterations;
-    record({"lloyd", 2, it, 0, ev.energy, gradient_norm(flatten(ev.gradient)), disp});
+    if (!record({"lloyd", 2, it, 0, ev.energy, gradient_norm(flatten(ev.gradient)), disp})) {
+      result.status = Termination::Stopped;
+      break;
+    }
     if (disp < step_tolerance) {
       result.status = Termination::Converged;
       break;

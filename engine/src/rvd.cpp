@@ -7,7 +7,10 @@
 namespace cvtmesh {
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds)
-    : region_(region), seeds_(seeds), neighbours_(delaunay_neighbours(seeds)) {
+    : RestrictedDiagram(region, seeds, delaunay_neighbours(seeds)) {}
+
+RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours)
+    : region_(region), seeds_(seeds), neighbours_(std::move(neighbours)) {
   if (region_.is_box()) {
     start_ = ConvexCell::box(region_.box);
   } else if (region_.domain->is_convex()) {

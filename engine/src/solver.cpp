@@ -13,6 +13,7 @@ const char* to_string(Termination t) {
     case Termination::Converged: return "converged";
     case Termination::MaxIterations: return "max_iterations";
     case Termination::LineSearchFailed: return "line_search_failed";
+    case Termination::Stopped: return "stopped";
   }
   return "unknown";
 }
@@ -35,7 +36,7 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   auto record = [&](IterationRecord r) {
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.history.push_back(r);
-    if (options.on_iteration) options.on_iteration(r);
+    return !options.on_iteration || options.on_iteration(r);
   };
   const double h = std::cbrt(region.volume() / std::max<std::size_t>(seeds.size(), 1));
   const double step_tol = options.tolerance * h;
@@ -46,7 +47,7 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
     result.status = s.status;
   };
   if (options.lloyd_iterations > 0) add(lloyd(seeds, region, field, options, step_tol, record));
-  for (int p = options.progressive ? 2 : options.p; p <= options.p; p += 2) {
+  for (int p = options.progressive ? 2 : options.p; p <= options.p && result.status != Termination::Stopped; p += 2) {
     const LpEnergy energy(field, p, options.cubature_margin);
     add(descend(seeds, full_objective(region, energy), region.box, p, options, step_tol, record));
   }

@@ -25,6 +25,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
   const int nodes = static_cast<int>(out.tree.node.size());
   std::vector<std::vector<Vec3>> seeds(nodes);  // each node's result, written by its own task
   std::vector<double> seconds(nodes, 0.0);
+  std::vector<int> leaf_iterations(nodes, 0), leaf_evaluations(nodes, 0);
   std::vector<MergeReport> merged(nodes);
   SolverOptions leaf_solver = options.solver;
   leaf_solver.on_iteration = nullptr;
@@ -34,8 +35,11 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
     const KdNode& nd = out.tree.node[n];
     if (nd.leaf()) {
       const auto start = std::chrono::steady_clock::now();
-      seeds[n] = optimise(sample_seeds(nd.box, field, nd.seeds, options.seed + n), Region::of_box(nd.box), field,
-                          leaf_solver).seeds;
+      SolveResult r = optimise(sample_seeds(nd.box, field, nd.seeds, options.seed + n), Region::of_box(nd.box),
+                               field, leaf_solver);
+      seeds[n] = std::move(r.seeds);
+      leaf_iterations[n] = r.iterations;
+      leaf_evaluations[n] = r.evaluations;
       seconds[n] = since(start);
       return;
     }
@@ -57,10 +61,14 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
     if (out.tree.node[n].leaf()) {
       ++out.report.leaves;
       out.report.leaves_seconds += seconds[n];
+      out.report.leaf_iterations += leaf_iterations[n];
+      out.report.leaf_evaluations += leaf_evaluations[n];
     } else {
       ++out.report.merges;
       out.report.merges_seconds += seconds[n];
       out.report.junction_seeds += merged[n].junction_seeds;
+      out.report.merge_iterations += merged[n].iterations;
+      out.report.merge_evaluations += merged[n].evaluations;
     }
   }
   out.report.merge = std::move(merged);

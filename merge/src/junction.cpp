@@ -29,7 +29,8 @@ std::pair<Vec3, double> circumsphere(const Vec3& a, const Vec3& b, const Vec3& c
 
 Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int axis, double cut) {
   const int n = static_cast<int>(seeds.size());
-  const RestrictedDiagram rvd(Region::of_box(parent), seeds);
+  Triangulation dt = delaunay_triangulation(seeds);
+  const RestrictedDiagram rvd(Region::of_box(parent), seeds, std::move(dt.neighbours));
   const Neighbours& nb = rvd.neighbours();
   // Candidates: seeds with a Delaunay neighbour across the plane, and theirs.
   std::vector<char> candidate(n, 0);
@@ -68,10 +69,9 @@ Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int ax
 
   // Circumspheres of tetrahedra without a V-bar vertex, touching V1 or V2,
   // indexed by vertex so that each junction seed looks at those around its ring.
-  const auto tets = delaunay_tetrahedra(seeds);
   std::vector<std::vector<int>> around(n);
   std::vector<std::pair<Vec3, double>> sphere;
-  for (const auto& t : tets) {
+  for (const auto& t : dt.tetrahedra) {
     bool has_moving = false, has_ring = false;
     for (int v : t) has_moving |= level[v] == 0, has_ring |= level[v] > 0;
     if (has_moving || !has_ring) continue;

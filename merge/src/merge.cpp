@@ -45,7 +45,10 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   balls.centre = x;
   for (double r : junction.ball_radius) balls.radius.push_back(r * (1 - 1e-9));
   const StageResult r = descend(x, restricted, parent, solver.p, local, solver.tolerance * h,
-                                [&](const IterationRecord& rec) { last = rec.energy; }, &balls);
+                                [&](const IterationRecord& rec) {
+                                  last = rec.energy;
+                                  return true;
+                                }, &balls);
   report.iterations += r.iterations;
   report.evaluations += r.evaluations + 1;
   report.energy_after = last;

@@ -27,12 +27,16 @@ Evaluation RestrictedEnergy::operator()(const std::vector<Vec3>& moving) const {
   std::vector<Vec3> seeds = local_;
   std::copy(moving.begin(), moving.end(), seeds.begin());
   const RestrictedDiagram rvd(Region::of_box(parent_), seeds);
+  // Vbar: energies, gradients and both halves of every facet term; V1: the
+  // energies alone, since Vbar's facets carry all of eq. (29).
   std::vector<CellIntegrals> cell(summed_);
-  std::vector<std::vector<FacetTerm>> facets(summed_);
+  std::vector<std::vector<FacetTerm>> facets(moving_);
   parallel_for(summed_, [&](std::size_t i) {
     thread_local std::vector<ConvexCell> pieces;
-    rvd.cell(static_cast<int>(i), pieces);
-    cell[i] = energy_.integrate(static_cast<int>(i), seeds, pieces, i < std::size_t(moving_) ? &facets[i] : nullptr);
+    const int c = static_cast<int>(i);
+    rvd.cell(c, pieces);
+    if (c < moving_) cell[i] = energy_.integrate(c, seeds, pieces, &facets[i]);
+    else cell[i].energy = energy_.energy(c, seeds, pieces);
   });
   std::vector<double> weight(seeds.size(), 0.0);  // p_i on Vbar u V1, 0 on V2
   for (int i = 0; i < summed_; ++i) weight[i] = i < moving_ ? penalty(i, seeds[i]) : 1.0;

@@ -127,3 +127,33 @@ TEST_CASE("energy evaluation does not depend on the thread count") {
   }
   CHECK(e1 == e2);
 }
+
+TEST_CASE("a cell's energy alone equals the full integration's, to the bit") {
+  const Domain cube = make_cube_grid(3);
+  const Field field = make_field("levy", cube);
+  const std::vector<Vec3> seeds = sample_seeds(cube, field, 60, 37);
+  const RestrictedDiagram rvd(Region::voi(cube), seeds);
+  for (int p : {2, 4, 6}) {
+    const LpEnergy e(field, p);
+    std::vector<ConvexCell> pieces;
+    for (int i = 0; i < rvd.size(); ++i) {
+      rvd.cell(i, pieces);
+      INFO("p = " << p << ", seed " << i);
+      CHECK(e.energy(i, seeds, pieces) == e.integrate(i, seeds, pieces).energy);
+    }
+  }
+}
+
+TEST_CASE("for p = 2 and an isotropic M the facet terms cancel: skipping them keeps energy and gradient") {
+  const Domain cube = make_cube_grid(3);
+  const Field field = make_field("periodic", cube);  // M = rho^(1/2) I at p = 2
+  const std::vector<Vec3> seeds = sample_seeds(cube, field, 80, 41);
+  const Region region = Region::voi(cube);
+  const Evaluation with = evaluate(region, LpEnergy(field, 2), seeds);
+  const Evaluation without = evaluate(region, LpEnergy(field, 2, 1, FacetTerms::Cancel), seeds);
+  CHECK(with.energy == without.energy);
+  double scale = 0;
+  for (const Vec3& g : with.gradient) scale = std::max(scale, g.norm());
+  for (std::size_t i = 0; i < seeds.size(); ++i) CHECK((with.gradient[i] - without.gradient[i]).norm() <= 1e-9 * scale);
+  CHECK_THROWS_AS(LpEnergy(field, 4, 1, FacetTerms::Cancel), std::invalid_argument);
+}

@@ -53,6 +53,41 @@ TEST_CASE("steepest descent with the preconditioner also decreases the energy") 
   CHECK(r.iterations > 0);
 }
 
+TEST_CASE("a progress callback returning false stops the solve at that iteration") {
+  const Domain cube = make_cube_grid(3);
+  const Field field = make_field("radial", cube);
+  const Region region = Region::voi(cube);
+  const auto start = sample_seeds(cube, field, 80, 31);
+  SolverOptions opt;
+  opt.p = 4;
+  opt.lloyd_iterations = 5;
+  opt.max_iterations = 10;
+  SECTION("during Lloyd: the seeds of three Lloyd iterations, no descent") {
+    int calls = 0;
+    opt.on_iteration = [&](const IterationRecord&) { return ++calls < 3; };
+    const SolveResult r = optimise(start, region, field, opt);
+    CHECK(r.status == Termination::Stopped);
+    CHECK(std::string(to_string(r.status)) == "stopped");
+    CHECK(calls == 3);
+    CHECK(r.history.size() == 3);
+    SolverOptions three;
+    three.p = 2;
+    three.lloyd_iterations = 3;
+    three.max_iterations = 0;
+    three.tolerance = 1e-12;
+    CHECK(optimise(start, region, field, three).seeds == r.seeds);
+  }
+  SECTION("during the p = 2 descent: p is not raised further") {
+    opt.on_iteration = [](const IterationRecord& rec) { return !(rec.stage == "descent" && rec.iteration == 2); };
+    const SolveResult r = optimise(start, region, field, opt);
+    CHECK(r.status == Termination::Stopped);
+    REQUIRE(!r.history.empty());
+    CHECK(r.history.back().stage == "descent");
+    CHECK(r.history.back().p == 2);
+    CHECK(r.history.back().iteration == 2);
+  }
+}
+
 TEST_CASE("invalid solver options are rejected") {
   SolverOptions opt;
   opt.p = 3;

@@ -153,6 +153,19 @@ TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
   CHECK(one.report.valid);
   CHECK(one.report.leaves == 4);
   CHECK(one.report.merges == 3);
+  // The report counts the leaves' and the merges' work: each leaf runs Lloyd
+  // and both descent stages, each merge its round, with at least one
+  // evaluation per iteration; the total adds the final evaluation.
+  const Report& r = one.report;
+  const int leaf_cap = 4 * (opt.solver.lloyd_iterations + 2 * opt.solver.max_iterations);
+  CHECK(r.leaf_iterations > 0);
+  CHECK(r.leaf_iterations <= leaf_cap);
+  CHECK(r.leaf_evaluations >= r.leaf_iterations);
+  CHECK(r.merge_iterations > 0);
+  CHECK(r.merge_iterations <= 3 * opt.merge.max_iterations);
+  CHECK(r.merge_evaluations > r.merge_iterations);
+  CHECK(r.iterations == r.leaf_iterations + r.merge_iterations);
+  CHECK(r.evaluations == r.leaf_evaluations + r.merge_evaluations + 1);
   REQUIRE(one.seeds.size() == two.seeds.size());
   for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
   CHECK(one.mesh.face_points == two.mesh.face_points);

@@ -71,7 +71,7 @@ struct Report {
   double merge_volume = 0;  ///< cells_volume - domain_volume caused by those merges
   bool valid = false;  ///< the mesh tiles the VOI and every cell is closed
   double wall_seconds = 0;
-  int iterations = 0, evaluations = 0;
+  int iterations = 0, evaluations = 0;  ///< hierarchical: summed over leaves and merges
   std::string status;  ///< converged, max_iterations, line_search_failed
   Statistics grad_norm, shape_ratio;
   std::vector<IterationRecord> history;
@@ -80,6 +80,7 @@ struct Report {
   // Hierarchical method only:
   int leaves = 0, merges = 0, junction_seeds = 0, removed_seeds = 0, bounding_box_seeds = 0;
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< split, leaves, merges, postprocess
+  int leaf_iterations = 0, leaf_evaluations = 0, merge_iterations = 0, merge_evaluations = 0;
 };
 
 struct Result {

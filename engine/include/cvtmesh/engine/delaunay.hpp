@@ -25,7 +25,11 @@ struct Neighbours {
 /// seeds: N points. Returns the Delaunay neighbours of each seed.
 Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds);
 
-/// seeds: N points. Returns the finite Delaunay tetrahedra (seed indices).
-std::vector<std::array<int, 4>> delaunay_tetrahedra(const std::vector<Vec3>& seeds);
+/// The neighbours and the finite tetrahedra (seed indices) of one triangulation.
+struct Triangulation {
+  Neighbours neighbours;
+  std::vector<std::array<int, 4>> tetrahedra;
+};
+Triangulation delaunay_triangulation(const std::vector<Vec3>& seeds);
 
 }  // namespace cvtmesh

@@ -33,10 +33,10 @@ struct Balls {
 
 /// Minimises objective over x (updated in place); no point leaves `bounds`
 /// (the region's bounding box), nor its ball when `balls` is given; p labels
-/// the records. step_tolerance is absolute.
+/// the records; a record returning false stops the stage. step_tolerance is absolute.
 StageResult descend(std::vector<Vec3>& x, const Objective& objective, const Box& bounds, int p,
                     const SolverOptions& options, double step_tolerance,
-                    const std::function<void(const IterationRecord&)>& record, const Balls* balls = nullptr);
+                    const std::function<bool(const IterationRecord&)>& record, const Balls* balls = nullptr);
 
 /// The exact method's objective: f_CVT over the whole restricted diagram.
 Objective full_objective(const Region& region, const LpEnergy& energy);
@@ -45,6 +45,6 @@ Objective full_objective(const Region& region, const LpEnergy& energy);
 /// their cells' centroids of mass.
 StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& field,
                   const SolverOptions& options, double step_tolerance,
-                  const std::function<void(const IterationRecord&)>& record);
+                  const std::function<bool(const IterationRecord&)>& record);
 
 }  // namespace cvtmesh

@@ -43,24 +43,34 @@ struct FacetTerm {
   Vec3 other = Vec3::Zero();
 };
 
+/// Whether the facet terms of Proposition 1 are integrated. With p = 2 and M a
+/// multiple of the identity, ||M(z)(z - x_i)||^2 = ||M(z)(z - x_k)||^2 on the
+/// bisector (|z - x_i| = |z - x_k|): the two halves cancel, and Lloyd's f_dens
+/// (eq. 4) skips them.
+enum class FacetTerms { Integrate, Cancel };
+
 class LpEnergy {
  public:
   /// p: even >= 2. The rules have degree p + margin (rounded up to odd) on
   /// cells and on facets: with margin 1, exact for a constant M (the cell
   /// integrand has degree p, the facet one p + 1) with a degree to spare on cells.
-  LpEnergy(const Field& field, int p, int margin = 1);
+  /// FacetTerms::Cancel requires p = 2 (and is exact only for an isotropic M).
+  LpEnergy(const Field& field, int p, int margin = 1, FacetTerms facet_terms = FacetTerms::Integrate);
 
   int p() const { return p_; }
   const Field& field() const { return field_; }
 
   /// seeds: all N seeds; pieces: seed i's restricted cell.
-  /// facets: if given, receives one FacetTerm per bisector neighbour.
+  /// facets: if given, receives one FacetTerm per bisector neighbour (none when they cancel).
   CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
                           std::vector<FacetTerm>* facets = nullptr) const;
+  /// E_i alone (no gradient, facet terms or moments), equal to integrate's to the bit.
+  double energy(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces) const;
 
  private:
   const Field& field_;
   int p_;
+  FacetTerms facet_terms_;
   SimplexRule volume_rule_;
   SimplexRule facet_rule_;
 };

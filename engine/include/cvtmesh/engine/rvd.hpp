@@ -21,6 +21,8 @@ class RestrictedDiagram {
  public:
   /// seeds: N points (kept by reference: they must outlive the diagram).
   RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds);
+  /// With the seeds' Delaunay neighbours already computed.
+  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours);
 
   const Neighbours& neighbours() const { return neighbours_; }
   const Region& region() const { return region_; }

@@ -12,7 +12,7 @@
 namespace cvtmesh {
 
 enum class Descent { LBFGS, Steepest };
-enum class Termination { Converged, MaxIterations, LineSearchFailed };
+enum class Termination { Converged, MaxIterations, LineSearchFailed, Stopped };
 const char* to_string(Termination t);
 
 /// One accepted iteration.
@@ -37,7 +37,9 @@ struct SolverOptions {
   int memory = 7;             ///< L-BFGS pairs
   bool progressive = true;    ///< p = 2, 4, ..., target; else the target only
   int cubature_margin = 1;
-  std::function<void(const IterationRecord&)> on_iteration;  ///< progress callback
+  /// Progress callback after every accepted iteration; returning false stops
+  /// the solve there (status Stopped), with the seeds of that iteration.
+  std::function<bool(const IterationRecord&)> on_iteration;
   /// Throws std::invalid_argument naming the first invalid option.
   void validate() const;
 };

@@ -19,6 +19,8 @@ struct HierarchyOptions {
 
 struct HierarchyReport {
   int leaves = 0, merges = 0, junction_seeds = 0;
+  int leaf_iterations = 0, leaf_evaluations = 0;    ///< summed over leaves, all stages
+  int merge_iterations = 0, merge_evaluations = 0;  ///< summed over merges
   double split_seconds = 0;
   double leaves_seconds = 0;  ///< summed over leaf tasks
   double merges_seconds = 0;  ///< summed over merge tasks
