@@ -200,6 +200,7 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
   Vector x = flatten(seeds);
   Evaluation ev = objective(seeds);
   ++result.evaluations;
+  result.initial_energy = ev.energy;
   Vector g = flatten(ev.gradient);
   std::vector<Mat3> h0 = inverse_blocks(ev);
   std::uint64_t h0_topology = ev.topology;

@@ -30,13 +30,16 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   const double h = std::cbrt(parent.volume() / seeds.size());
   const RestrictedEnergy restricted(parent, energy, seeds, junction, options.kappa, h);
   std::vector<Vec3> x = restricted.initial();
-  const double before = restricted(x).energy;
-  if (first) report.energy_before = before;
-  report.energy_after = before;
-  if (!options.reoptimise || options.max_iterations == 0) return false;
+  if (!options.reoptimise || options.max_iterations == 0) {
+    const double before = restricted(x).energy;
+    if (first) report.energy_before = before;
+    report.energy_after = before;
+    report.evaluations += 1;
+    return false;
+  }
   SolverOptions local = solver;
   local.max_iterations = options.max_iterations;
-  double last = before;
+  double last = 0;
   // The balls are enforced on every step (each seed's step is shortened to
   // stay inside its ball) rather than through the penalty alone: with balls of
   // a few hundredths of the spacing, penalised steps left them at once, the
@@ -49,9 +52,10 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
                                   last = rec.energy;
                                   return true;
                                 }, &balls);
+  if (first) report.energy_before = r.initial_energy;
   report.iterations += r.iterations;
-  report.evaluations += r.evaluations + 1;
-  report.energy_after = last;
+  report.evaluations += r.evaluations;
+  report.energy_after = r.iterations > 0 ? last : r.initial_energy;
   // A seed outside its ball (by rounding) is brought back onto it, so that the
   // Delaunay tetrahedra without a junction seed, and with them every cell
   // beyond V1, stay exactly as they were.
@@ -67,6 +71,7 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
     std::vector<Vec3> moved;
     for (int i : junction.moving) moved.push_back(seeds[i]);
     report.energy_after = restricted(moved).energy;
+    report.evaluations += 1;
   }
   return r.iterations > 0;
 }

@@ -19,6 +19,7 @@ struct StageResult {
   Termination status = Termination::Converged;
   int iterations = 0;
   int evaluations = 0;
+  double initial_energy = 0;  ///< at the starting point
 };
 
 /// What a descent minimises: the energy, its gradient and the eq. (6) blocks
