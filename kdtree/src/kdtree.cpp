@@ -1,7 +1,9 @@
 #include "cvtmesh/kdtree/kdtree.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/parallel.hpp"
@@ -66,11 +68,11 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
   root.seeds = total_seeds;
   root.weight = vegas_integrate(box, weight, options.vegas_calls, options.seed);
   tree.node.push_back(root);
-  // Level by level: the cuts of one level are searched concurrently (three
-  // axes per node), then the children are appended in their parents' order, so
-  // that node ids, random seeds and the tree do not depend on the thread count.
+  // Level by level: the cuts of one level are searched concurrently, then the
+  // children are appended in their parents' order, so that node ids, random
+  // seeds and the tree do not depend on the thread count.
   struct Cut {
-    double t = 0, ratio = 0;
+    double t = 0, ratio = std::numeric_limits<double>::infinity();  // infinite: not searched
     Estimate weight[2];
   };
   for (std::size_t begin = 0, end = 1; begin < end; begin = end, end = tree.node.size()) {
@@ -80,7 +82,7 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
       if (nd.depth < options.max_depth && nd.seeds > 1.5 * options.leaf_seeds && nd.seeds >= 2) open.push_back(n);
     }
     std::vector<Cut> cut(3 * open.size());
-    parallel_for(cut.size(), [&](std::size_t k) {
+    auto search = [&](std::size_t k) {
       const std::size_t n = open[k / 3];
       const int a = static_cast<int>(k % 3);
       const KdNode& nd = tree.node[n];
@@ -91,7 +93,30 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
       const double t = golden_section(delta, lo, hi, options.relative_tolerance * (hi - lo));
       cut[k].t = t;
       cut[k].ratio = std::max(box_shape_ratio(half(nd.box, a, t, 0)), box_shape_ratio(half(nd.box, a, t, 1)));
-    }, 1);
+    };
+    // Wherever an axis is cut, its worse child is at least as elongated as the
+    // halves of a cut in the middle (the shape ratio is quasi-convex in the cut
+    // side's length). The axes of least bound are searched first; the others
+    // only if their bound does not exceed the best ratio found, since otherwise
+    // they cannot win: the tree is the one that searching all three gives.
+    std::vector<double> bound(cut.size());
+    for (std::size_t k = 0; k < cut.size(); ++k) {
+      const Box& b = tree.node[open[k / 3]].box;
+      const int a = static_cast<int>(k % 3);
+      bound[k] = box_shape_ratio(half(b, a, 0.5 * (b.lo[a] + b.hi[a]), 0));
+    }
+    for (int phase = 0; phase < 2; ++phase) {
+      std::vector<std::size_t> todo;
+      for (std::size_t m = 0; m < open.size(); ++m) {
+        const double* bm = &bound[3 * m];
+        const double lowest = std::min({bm[0], bm[1], bm[2]});
+        const double found = std::min({cut[3 * m].ratio, cut[3 * m + 1].ratio, cut[3 * m + 2].ratio});
+        for (int a = 0; a < 3; ++a)
+          if (phase == 0 ? bm[a] == lowest : (std::isinf(cut[3 * m + a].ratio) && bm[a] <= found))
+            todo.push_back(3 * m + a);
+      }
+      parallel_for(todo.size(), [&](std::size_t i) { search(todo[i]); }, 1);
+    }
     std::vector<int> best(open.size(), 0);
     for (std::size_t m = 0; m < open.size(); ++m)
       for (int a = 1; a < 3; ++a)
