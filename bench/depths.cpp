@@ -7,7 +7,6 @@
 // energy within 1% of the hierarchical result's. Where its default run stops
 // above that, its last stage is continued from its seeds (L-BFGS at the target
 // p, memory restarted) until it gets there or --match-iter iterations pass.
-#include <limits>
 #include <optional>
 
 #include "bench.hpp"
