@@ -273,6 +273,7 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
       break;
     }
   }
+  result.final_energy = ev.energy;
   seeds = unflatten(x);
   return result;
 }

@@ -44,7 +44,6 @@ void over_cell(const ConvexCell& piece, const SimplexRule& rule, F&& f) {
 
 }  // namespace
 
-
 LpEnergy::LpEnergy(const Field& field, int p, int margin, FacetTerms facet_terms)
     : field_(field), p_(p), facet_terms_(facet_terms), volume_rule_(grundmann_moeller(3, p + margin)),
       facet_rule_(grundmann_moeller(2, p + margin)) {

@@ -39,7 +39,6 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   }
   SolverOptions local = solver;
   local.max_iterations = options.max_iterations;
-  double last = 0;
   // The balls are enforced on every step (each seed's step is shortened to
   // stay inside its ball) rather than through the penalty alone: with balls of
   // a few hundredths of the spacing, penalised steps left them at once, the
@@ -48,14 +47,11 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   balls.centre = x;
   for (double r : junction.ball_radius) balls.radius.push_back(r * (1 - 1e-9));
   const StageResult r = descend(x, restricted, parent, solver.p, local, solver.tolerance * h,
-                                [&](const IterationRecord& rec) {
-                                  last = rec.energy;
-                                  return true;
-                                }, &balls);
+                                [](const IterationRecord&) { return true; }, &balls);
   if (first) report.energy_before = r.initial_energy;
   report.iterations += r.iterations;
   report.evaluations += r.evaluations;
-  report.energy_after = r.iterations > 0 ? last : r.initial_energy;
+  report.energy_after = r.final_energy;
   // A seed outside its ball (by rounding) is brought back onto it, so that the
   // Delaunay tetrahedra without a junction seed, and with them every cell
   // beyond V1, stay exactly as they were.

@@ -72,7 +72,7 @@ struct Report {
   bool valid = false;  ///< the mesh tiles the VOI and every cell is closed
   double wall_seconds = 0;
   int iterations = 0, evaluations = 0;  ///< hierarchical: summed over leaves and merges
-  std::string status;  ///< converged, max_iterations, line_search_failed
+  std::string status;  ///< converged, max_iterations, line_search_failed, stopped; hierarchical: heuristic
   Statistics grad_norm, shape_ratio;
   std::vector<IterationRecord> history;
   std::vector<QualityStat> quality;  ///< finite-volume quality (see quality.hpp)

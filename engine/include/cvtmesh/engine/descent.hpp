@@ -20,6 +20,7 @@ struct StageResult {
   int iterations = 0;
   int evaluations = 0;
   double initial_energy = 0;  ///< at the starting point
+  double final_energy = 0;    ///< at the point reached
 };
 
 /// What a descent minimises: the energy, its gradient and the eq. (6) blocks
