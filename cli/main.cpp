@@ -24,9 +24,12 @@ using namespace cvtmesh;
 struct RunArgs {
   std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs";
   std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches;
-  int seeds = 1000, p = 2, threads = 0, max_iter = 50, lloyd_iter = 20;
+  int seeds = 1000, p = 2, threads = 0, max_iter = SolverOptions{}.max_iterations,
+      lloyd_iter = SolverOptions{}.lloyd_iterations;
   std::uint64_t seed = 1;
-  double tolerance = 1e-3;
+  double tolerance = SolverOptions{}.tolerance, energy_tolerance = SolverOptions{}.energy_tolerance,
+         gradient_tolerance = SolverOptions{}.gradient_tolerance,
+         warm_start_tolerance = SolverOptions{}.warm_start_tolerance;
   bool quiet = false;
   int depth = 8, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
@@ -86,6 +89,9 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.solver.max_iterations = a.max_iter;
   opt.solver.lloyd_iterations = a.lloyd_iter;
   opt.solver.tolerance = a.tolerance;
+  opt.solver.energy_tolerance = a.energy_tolerance;
+  opt.solver.gradient_tolerance = a.gradient_tolerance;
+  opt.solver.warm_start_tolerance = a.warm_start_tolerance;
   opt.solver.descent = a.descent == "steepest" ? Descent::Steepest : Descent::LBFGS;
   if (!a.quiet)
     opt.solver.on_iteration = [](const IterationRecord& r) {
@@ -233,9 +239,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--threads", ra.threads, "worker threads (0 = all cores)")->capture_default_str();
   run_cmd->add_option("--seed", ra.seed, "random seed of the initial sampling")->capture_default_str();
-  run_cmd->add_option("--max-iter", ra.max_iter, "iterations per descent stage")->capture_default_str();
+  run_cmd->add_option("--max-iter", ra.max_iter, "iterations per descent stage at most (a safety net)")->capture_default_str();
   run_cmd->add_option("--lloyd-iter", ra.lloyd_iter, "Lloyd iterations before the descent")->capture_default_str();
-  run_cmd->add_option("--tolerance", ra.tolerance, "stop when seeds move less than this times (V/N)^(1/3)")
+  run_cmd->add_option("--energy-tolerance", ra.energy_tolerance,
+                      "a stage converges when its energy falls by less than this (relative) per iteration over "
+                      "the last 10; 0 disables the test")
+      ->capture_default_str();
+  run_cmd->add_option("--warm-start-tolerance", ra.warm_start_tolerance,
+                      "the energy test's tolerance for Lloyd and the stages below the target p")
+      ->capture_default_str();
+  run_cmd->add_option("--gradient-tolerance", ra.gradient_tolerance,
+                      "... or when |grad E| falls below this times its value at the stage's start; 0 disables")
+      ->capture_default_str();
+  run_cmd->add_option("--tolerance", ra.tolerance, "... or when seeds move less than this times (V/N)^(1/3)")
       ->capture_default_str();
   run_cmd->add_option("--descent", ra.descent, "lbfgs | steepest")->capture_default_str();
   run_cmd->add_option("--out", ra.out, "the mesh (VTU); empty to skip")->capture_default_str();

@@ -13,6 +13,7 @@ add_library(cvtmesh_engine
   src/field.cpp
   src/delaunay.cpp
   src/rvd.cpp
+  src/vertex_faces.cpp
   src/energy.cpp
   src/evaluation.cpp
   src/sampling.cpp

@@ -59,6 +59,16 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   report.leaf_evaluations = hr.report.leaf_evaluations;
   report.merge_iterations = hr.report.merge_iterations;
   report.merge_evaluations = hr.report.merge_evaluations;
+  report.status = to_string(hr.report.status);
+  auto count = [](std::vector<std::pair<std::string, int>>& tally, Termination t) {
+    for (auto& [name, n] : tally)
+      if (name == to_string(t)) return void(++n);
+    tally.emplace_back(to_string(t), 1);
+  };
+  for (std::size_t n = 0; n < hr.tree.node.size(); ++n) {
+    if (hr.tree.node[n].leaf()) count(report.leaf_status, hr.report.leaf_status[n]);
+    else count(report.merge_status, hr.report.merge[n].status);
+  }
   report.stage_seconds = {{"split", hr.report.split_seconds},
                           {"leaves", hr.report.leaves_seconds},
                           {"merges", hr.report.merges_seconds},
@@ -169,7 +179,10 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.valid = check.valid;
   r.iterations = solved.iterations + r.leaf_iterations + r.merge_iterations;
   r.evaluations = solved.evaluations + r.leaf_evaluations + r.merge_evaluations + 1;
-  r.status = options.method == "exact" ? to_string(solved.status) : "heuristic";
+  if (options.method == "exact") {
+    r.status = to_string(solved.status);
+    r.stages = std::move(solved.stages);
+  }
   std::vector<double> all_grad(out.seeds.size());
   for (std::size_t i = 0; i < out.seeds.size(); ++i) all_grad[i] = ev.gradient[i].norm();
   r.grad_norm = Statistics::of(all_grad);

@@ -27,6 +27,10 @@ std::string report_json(const Report& r) {
   j["evaluations"] = r.evaluations;
   j["threads"] = r.threads;
   j["status"] = r.status;
+  j["stages"] = nlohmann::json::array();
+  for (const StageSummary& s : r.stages)
+    j["stages"].push_back({{"stage", s.stage}, {"p", s.p}, {"status", to_string(s.status)},
+                           {"criterion", to_string(s.criterion)}, {"iterations", s.iterations}});
   j["grad_norm"] = stats(r.grad_norm);
   j["shape_ratio"] = stats(r.shape_ratio);
   if (r.method == "hierarchical") {
@@ -38,6 +42,8 @@ std::string report_json(const Report& r) {
     for (const auto& [stage, sec] : r.stage_seconds) j["stage_seconds"][stage] = sec;
     j["stage_iterations"] = {{"leaves", r.leaf_iterations}, {"merges", r.merge_iterations}};
     j["stage_evaluations"] = {{"leaves", r.leaf_evaluations}, {"merges", r.merge_evaluations}};
+    for (const auto& [status, n] : r.leaf_status) j["leaf_status"][status] = n;
+    for (const auto& [status, n] : r.merge_status) j["merge_status"][status] = n;
   }
   for (const QualityStat& q : r.quality) j["quality"][q.name] = {{"mean", q.mean}, {"min", q.min}, {"max", q.max}};
   j["boundary_merge"] = {{"faces_merged", r.merged_boundary_faces}, {"volume_change", r.merge_volume}};

@@ -187,6 +187,24 @@ struct LineSearch {
   }
 };
 
+// The stopping tests of SolverOptions, after each accepted iteration.
+struct ConvergenceTest {
+  const SolverOptions& options;
+  double step_tolerance;
+  double initial_gradient;
+  std::vector<double> energy;  // at the stage's start, then after each iteration
+
+  Criterion check(double e, double grad_norm, double displacement) {
+    energy.push_back(e);
+    const std::size_t k = energy.size() - 1;
+    const std::size_t w = static_cast<std::size_t>(options.window);
+    if (k >= w && energy[k - w] - e <= w * options.energy_tolerance * std::abs(e)) return Criterion::Energy;
+    if (grad_norm <= options.gradient_tolerance * initial_gradient) return Criterion::Gradient;
+    if (displacement < step_tolerance) return Criterion::Displacement;
+    return Criterion::None;
+  }
+};
+
 }  // namespace
 
 Objective full_objective(const Region& region, const LpEnergy& energy) {
@@ -206,9 +224,11 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
   std::uint64_t h0_topology = ev.topology;
   std::deque<std::pair<Vector, Vector>> pairs;  // (s, y), newest last
   result.status = Termination::MaxIterations;
+  ConvergenceTest test{options, step_tolerance, gradient_norm(g), {ev.energy}};
   for (int it = 1; it <= options.max_iterations; ++it) {
     if (g.squaredNorm() == 0) {
       result.status = Termination::Converged;
+      result.criterion = Criterion::Gradient;
       break;
     }
     // Two-loop recursion with the block preconditioner as H0.
@@ -268,7 +288,8 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
       result.status = Termination::Stopped;
       break;
     }
-    if (disp < step_tolerance) {
+    result.criterion = test.check(ev.energy, gradient_norm(g), disp);
+    if (result.criterion != Criterion::None) {
       result.status = Termination::Converged;
       break;
     }
@@ -283,27 +304,30 @@ StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& f
                   const std::function<bool(const IterationRecord&)>& record) {
   StageResult result;
   result.status = Termination::MaxIterations;
-  // eq. (10) with the identity frame: M = sqrt(rho) I at p = 2, rho evaluated once per point.
-  const Field density("density", [&field](const Vec3& y) { return field.density(y); },
-                      [](const Vec3&) -> Mat3 { return Mat3::Identity(); }, [](const Vec3&) -> Vec3 { return Vec3::Ones(); });
-  const LpEnergy dens(density, 2, options.cubature_margin, FacetTerms::Cancel);
+  // eq. (10) with the identity frame: M = sqrt(rho) I at p = 2; only the moments are needed.
+  const Field density = Field::isotropic("density", [&field](const Vec3& y) { return field.density(y); });
+  const LpEnergy dens(density, 2, options.cubature_margin, Derivatives::None);
+  ConvergenceTest test{options, step_tolerance, 0.0, {}};  // no gradient test for Lloyd
   for (int it = 1; it <= options.lloyd_iterations; ++it) {
     const Evaluation ev = evaluate(region, dens, seeds);
     ++result.evaluations;
-    double disp = 0;
+    double disp = 0, grad2 = 0;
     for (std::size_t i = 0; i < seeds.size(); ++i) {
       const CellIntegrals& c = ev.cell[i];
       if (!(c.mass > 0)) continue;
+      grad2 += (2 * (c.mass * seeds[i] - c.moment)).squaredNorm();  // eq. (4): 2 m_i (x_i - c_i)
       const Vec3 target = c.moment / c.mass;
       disp = std::max(disp, (target - seeds[i]).norm());
       seeds[i] = target;
     }
     ++result.iterations;
-    if (!record({"lloyd", 2, it, 0, ev.energy, gradient_norm(flatten(ev.gradient)), disp})) {
+    if (!record({"lloyd", 2, it, 0, ev.energy, std::sqrt(grad2), disp})) {
       result.status = Termination::Stopped;
       break;
     }
-    if (disp < step_tolerance) {
+    // ev is at the seeds before this step: its energy is the previous iterate's.
+    if (it == 1) test.energy.push_back(ev.energy);
+    else if ((result.criterion = test.check(ev.energy, HUGE_VAL, disp)) != Criterion::None) {
       result.status = Termination::Converged;
       break;
     }

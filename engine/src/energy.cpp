@@ -1,8 +1,11 @@
 #include "cvtmesh/engine/energy.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "cvtmesh/engine/vertex_faces.hpp"
 
 namespace cvtmesh {
 
@@ -16,98 +19,160 @@ Eigen::Array3d even_power(const Eigen::Array3d& r, int n) {
   return out;
 }
 
-// ||r||_p^p for even p.
-double lp_power(const Vec3& r, int p) { return even_power(r.array(), p).sum(); }
-
-// Calls f(y, w) at every cubature point of `piece`, fanned from its vertex 0
-// into tets (c, a, v_k, v_k+1): faces through vertex 0 add nothing.
-template <class F>
-void over_cell(const ConvexCell& piece, const SimplexRule& rule, F&& f) {
-  const Vec3 c = piece.vertex(0);
-  for (int face = 0; face < piece.face_count(); ++face) {
-    const int* loop = piece.face_begin(face);
-    const int n = piece.face_size(face);
-    if (std::find(loop, loop + n, 0) != loop + n) continue;
-    const Vec3& a = piece.vertex(loop[0]);
-    for (int k = 1; k + 1 < n; ++k) {
-      const Vec3& b = piece.vertex(loop[k]);
-      const Vec3& d = piece.vertex(loop[k + 1]);
-      const double vol = tet_volume(c, a, b, d);
-      if (vol == 0) continue;
-      for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
-        const auto& l = rule.barycentric[pt];
-        f(Vec3(l[0] * c + l[1] * a + l[2] * b + l[3] * d), vol * rule.weight[pt]);
+// The three faces whose planes define vertex v: the only three through it, or
+// where more meet (a degenerate vertex) the three with the best-conditioned
+// normals. Returns false if fewer than three faces meet there.
+bool defining_faces(const ConvexCell& piece, const int* faces, int n, int out[3]) {
+  if (n < 3) return false;
+  out[0] = faces[0], out[1] = faces[1], out[2] = faces[2];
+  if (n == 3) return true;
+  double best = -1;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      for (int c = b + 1; c < n; ++c) {
+        Mat3 A;
+        A.row(0) = piece.face_plane(faces[a]).n.normalized();
+        A.row(1) = piece.face_plane(faces[b]).n.normalized();
+        A.row(2) = piece.face_plane(faces[c]).n.normalized();
+        const double det = std::abs(A.determinant());
+        if (det > best) best = det, out[0] = faces[a], out[1] = faces[b], out[2] = faces[c];
       }
+  return true;
+}
+
+// Adds the vertex terms of the header: dE/dv (dEdv, by vertex) carried to the
+// seeds whose bisectors hold each vertex; own gets dE_i/dx_i, cross dE_i/dx_k.
+void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, const std::vector<Vec3>& seeds,
+                      const std::vector<Vec3>& dEdv, const Neighbours& neighbours, Vec3& own, Vec3* cross) {
+  const int nv = piece.vertex_count();
+  const Vec3& xi = seeds[i];
+  for (int v = 0; v < nv; ++v) {
+    int plane[3];
+    if (!defining_faces(piece, faces.of(v), faces.count(v), plane)) continue;
+    bool moves = false;
+    Mat3 At;  // columns: the plane normals
+    for (int r = 0; r < 3; ++r) {
+      At.col(r) = piece.face_plane(plane[r]).n;
+      moves |= piece.face_tag(plane[r]).kind() == PlaneKind::Bisector;
+    }
+    if (!moves) continue;
+    const Eigen::PartialPivLU<Mat3> lu(At);
+    if (!(std::abs(lu.determinant()) > 0)) continue;
+    const Vec3 lambda = lu.solve(dEdv[v]);
+    const Vec3& y = piece.vertex(v);
+    for (int r = 0; r < 3; ++r) {
+      const PlaneTag tag = piece.face_tag(plane[r]);
+      if (tag.kind() != PlaneKind::Bisector) continue;
+      const int k = static_cast<int>(tag.id());
+      own += lambda[r] * (y - xi);
+      const int* slot = std::lower_bound(neighbours.begin(i), neighbours.end(i), k);
+      if (cross && slot != neighbours.end(i) && *slot == k)
+        cross[slot - neighbours.begin(i)] -= lambda[r] * (y - seeds[k]);
     }
   }
 }
 
 }  // namespace
 
-LpEnergy::LpEnergy(const Field& field, int p, int margin, FacetTerms facet_terms)
-    : field_(field), p_(p), facet_terms_(facet_terms), volume_rule_(grundmann_moeller(3, p + margin)),
-      facet_rule_(grundmann_moeller(2, p + margin)) {
+LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivatives)
+    : field_(field), p_(p), derivatives_(derivatives), volume_rule_(grundmann_moeller(3, p + margin)) {
   if (p < 2 || p % 2) throw std::invalid_argument("the power p must be even and >= 2");
-  if (facet_terms == FacetTerms::Cancel && p != 2) throw std::invalid_argument("facet terms cancel only for p = 2");
 }
 
 CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                                  std::vector<FacetTerm>* facets) const {
+                                  const Neighbours& neighbours, Vec3* cross) const {
   CellIntegrals out;
-  if (facets) facets->clear();
+  const bool gradient = derivatives_ == Derivatives::Gradient;
+  if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());
   const Vec3& xi = seeds[i];
   const int p = p_;
+  const bool varies = field_.varies();
+  FieldJet jet;
+  if (!varies) jet = field_.jet(xi, p);
   Vec3 first_moment = Vec3::Zero();
   Mat3 second_moment = Mat3::Zero();  // int (y - xi)(y - xi)^T
+  thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
+  const SimplexRule& rule = volume_rule_;
+  thread_local VertexFaces faces;
   for (const ConvexCell& piece : pieces) {
-    over_cell(piece, volume_rule_, [&](const Vec3& y, double w) {
-      const FieldSample s = field_.sample(y, p);
-      const Vec3 dy = y - xi;
-      const Eigen::Array3d r = (s.M * dy).array();
-      const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
-      const Eigen::Array3d r1 = r2 * r;  // r^(p-1)
-      out.energy += w * (r1 * r).sum();
-      out.gradient.noalias() -= s.M.transpose() * (r1 * (w * p)).matrix();  // (*) of Prop. 1
-      const Mat3 DM = (r2 * (w * p * (p - 1))).matrix().asDiagonal() * s.M;
-      out.hessian.noalias() += s.M.transpose() * DM;  // eq. (6)
-      out.volume += w;
-      out.mass += w * s.rho;
-      out.moment += (w * s.rho) * y;
-      first_moment += w * dy;
-      second_moment.noalias() += (w * dy) * dy.transpose();
-    });
-    // Facet terms of Proposition 1, on bisector faces only.
-    for (int f = 0; facet_terms_ == FacetTerms::Integrate && f < piece.face_count(); ++f) {
-      const PlaneTag tag = piece.face_tag(f);
-      if (tag.kind() != PlaneKind::Bisector) continue;
-      const int* loop = piece.face_begin(f);
-      const int n = piece.face_size(f);
-      const Vec3& a = piece.vertex(loop[0]);
-      const Vec3& xk = seeds[tag.id()];
-      const double inv_dist = 1.0 / (xk - xi).norm();
-      Vec3 own = Vec3::Zero(), other = Vec3::Zero();
-      for (int k = 1; k + 1 < n; ++k) {
-        const Vec3& b = piece.vertex(loop[k]);
-        const Vec3& d = piece.vertex(loop[k + 1]);
-        const double area = 0.5 * (b - a).cross(d - a).norm();
-        if (area == 0) continue;
-        for (std::size_t pt = 0; pt < facet_rule_.weight.size(); ++pt) {
-          const auto& l = facet_rule_.barycentric[pt];
-          const Vec3 z = l[0] * a + l[1] * b + l[2] * d;
-          const Mat3 M = field_.sample(z, p).M;
-          const Vec3 v = (area * facet_rule_.weight[pt] * inv_dist) * (z - xi);
-          own += lp_power(M * (z - xi), p) * v;
-          other += lp_power(M * (z - xk), p) * v;
+    if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
+    Vec3 apex_gradient = Vec3::Zero(), own_foot = Vec3::Zero();  // dE/dc; the feet's share of dE/dx_i
+    // Tets (c, a, b, d): c = x_i, a the foot of x_i on face f's plane, (b, d)
+    // each edge of f. Apex and foot move continuously with the seeds, so E^h
+    // changes continuously when the cell's combinatorics does (a fan from a
+    // vertex would jump to another one).
+    const Vec3& c = xi;
+    for (int face = 0; face < piece.face_count(); ++face) {
+      const int* loop = piece.face_begin(face);
+      const int n = piece.face_size(face);
+      const Plane& plane = piece.face_plane(face);
+      const PlaneTag tag = piece.face_tag(face);
+      const bool bisects = tag.kind() == PlaneKind::Bisector;
+      // On a bisector the foot is the midpoint (x_i + x_k) / 2; on a fixed plane the projection of x_i.
+      const Vec3 a = bisects ? Vec3(0.5 * (xi + seeds[tag.id()]))
+                             : Vec3(xi - (plane.eval(xi) / plane.n.squaredNorm()) * plane.n);
+      Vec3 foot_gradient = Vec3::Zero();  // dE/da
+      for (int k = 0; k < n; ++k) {
+        const int ib = loop[k], id = loop[(k + 1) % n];
+        const Vec3& b = piece.vertex(ib);
+        const Vec3& d = piece.vertex(id);
+        const double vol = tet_volume(c, a, b, d);
+        double sum_f = 0;                                  // sum_q w_q f(y_q)
+        Vec3 dfdy[4] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // sum_q w_q l_qj df/dy
+        for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
+          const auto& l = rule.barycentric[pt];
+          const Vec3 y = l[0] * c + l[1] * a + l[2] * b + l[3] * d;
+          if (varies) {
+            if (gradient) jet = field_.jet(y, p);
+            else jet.value = field_.sample(y, p);
+          }
+          const Mat3& M = jet.value.M;
+          const double w = vol * rule.weight[pt];
+          const Vec3 dy = y - xi;
+          const Eigen::Array3d r = (M * dy).array();
+          const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
+          const Eigen::Array3d r1 = r2 * r;                 // r^(p-1)
+          const double f = (r1 * r).sum();
+          out.energy += w * f;
+          out.volume += w;
+          out.mass += w * jet.value.rho;
+          out.moment += (w * jet.value.rho) * y;
+          first_moment += w * dy;
+          second_moment.noalias() += (w * dy) * dy.transpose();
+          if (!gradient) continue;
+          const Vec3 u = M.transpose() * r1.matrix();
+          out.gradient -= (w * p) * u;  // df/dx_i
+          const Mat3 DM = (r2 * (w * p * (p - 1))).matrix().asDiagonal() * M;
+          out.hessian.noalias() += M.transpose() * DM;  // eq. (6)
+          Vec3 g = p * u;                                // df/dy
+          if (varies)
+            for (int m = 0; m < 3; ++m) g[m] += p * (jet.dM[m] * dy).dot(r1.matrix());
+          sum_f += rule.weight[pt] * f;
+          for (int j = 0; j < 4; ++j) dfdy[j] += (rule.weight[pt] * l[j]) * g;
         }
+        if (!gradient) continue;
+        // d|T|/dv for T = (c, a, b, d), |T| = (a - c) . ((b - c) x (d - c)) / 6.
+        const Vec3 ea = a - c, eb = b - c, ed = d - c;
+        const Vec3 va = eb.cross(ed) / 6, vb = ed.cross(ea) / 6, vd = ea.cross(eb) / 6;
+        apex_gradient += vol * dfdy[0] - sum_f * (va + vb + vd);
+        foot_gradient += vol * dfdy[1] + sum_f * va;
+        dEdv[ib] += vol * dfdy[2] + sum_f * vb;
+        dEdv[id] += vol * dfdy[3] + sum_f * vd;
       }
-      out.gradient += own - other;
-      if (facets) {
-        const int nb = static_cast<int>(tag.id());
-        auto it = std::find_if(facets->begin(), facets->end(), [nb](const FacetTerm& t) { return t.neighbour == nb; });
-        if (it == facets->end()) facets->push_back({nb, own, other});
-        else it->own += own, it->other += other;
+      if (!gradient) continue;
+      if (bisects) {  // da/dx_i = da/dx_k = I / 2
+        own_foot += 0.5 * foot_gradient;
+        const int k = static_cast<int>(tag.id());
+        const int* slot = std::lower_bound(neighbours.begin(i), neighbours.end(i), k);
+        if (cross && slot != neighbours.end(i) && *slot == k) cross[slot - neighbours.begin(i)] += 0.5 * foot_gradient;
+      } else {  // da/dx_i = I - n n^T / |n|^2
+        own_foot += foot_gradient - (plane.n.dot(foot_gradient) / plane.n.squaredNorm()) * plane.n;
       }
     }
+    if (!gradient) continue;
+    faces.build(piece);
+    add_vertex_terms(piece, faces, i, seeds, dEdv, neighbours, out.gradient, cross);
+    out.gradient += apex_gradient + own_foot;
   }
   if (out.volume > 0) {
     const Vec3 m = first_moment / out.volume;
@@ -115,17 +180,6 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
     out.covariance = second_moment / out.volume - m * m.transpose();
   }
   return out;
-}
-
-double LpEnergy::energy(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces) const {
-  double e = 0;
-  const Vec3& xi = seeds[i];
-  for (const ConvexCell& piece : pieces)
-    over_cell(piece, volume_rule_, [&](const Vec3& y, double w) {
-      const Eigen::Array3d r = (field_.sample(y, p_).M * (y - xi)).array();
-      e += w * ((even_power(r, p_ - 2) * r) * r).sum();  // as in integrate, to the bit
-    });
-  return e;
 }
 
 }  // namespace cvtmesh

@@ -7,20 +7,26 @@ namespace cvtmesh {
 
 Evaluation evaluate(const Region& region, const LpEnergy& energy, const std::vector<Vec3>& seeds) {
   const RestrictedDiagram rvd(region, seeds);
+  const Neighbours& nb = rvd.neighbours();
   Evaluation ev;
   const int n = rvd.size();
   ev.cell.resize(n);
   ev.gradient.resize(n);
+  std::vector<Vec3> cross(nb.index.size());  // dE_i/dx_k, laid out as the adjacency
   parallel_for(n, [&](std::size_t i) {
     thread_local std::vector<ConvexCell> pieces;
     rvd.cell(static_cast<int>(i), pieces);
-    ev.cell[i] = energy.integrate(static_cast<int>(i), seeds, pieces);
+    ev.cell[i] = energy.integrate(static_cast<int>(i), seeds, pieces, nb, cross.data() + nb.offset[i]);
   });
   for (int i = 0; i < n; ++i) {
     ev.energy += ev.cell[i].energy;
     ev.gradient[i] = ev.cell[i].gradient;
   }
-  ev.topology = rvd.neighbours().hash();
+  // Each seed's gradient gathers dE_i/dx_k from its neighbours' cells, in a
+  // fixed order (the same sum for any thread count).
+  for (int i = 0; i < n; ++i)
+    for (int s = nb.offset[i]; s < nb.offset[i + 1]; ++s) ev.gradient[nb.index[s]] += cross[s];
+  ev.topology = nb.hash();
   return ev;
 }
 

@@ -29,17 +29,75 @@ double root(double rho, int p) {
 }
 }  // namespace
 
+Field Field::uniform(std::string name, const Mat3& M) {
+  Field f(std::move(name), [](const Vec3&) { return 1.0; }, [M](const Vec3&, int) { return M; });
+  f.uniform_ = true;
+  f.constant_.M = M;
+  return f;
+}
+
+Field Field::isotropic(std::string name, Scalar rho, Gradient grad_rho) {
+  Field f(std::move(name), std::move(rho), [](const Vec3&) -> Mat3 { return Mat3::Identity(); },
+          [](const Vec3&) -> Vec3 { return Vec3::Ones(); });
+  f.isotropic_ = true;
+  f.grad_rho_ = std::move(grad_rho);
+  return f;
+}
+
+void Field::set_length_scale(double length) {
+  if (!(length > 0) || !std::isfinite(length))
+    throw InputError("field '" + name_ + "': the length scale must be positive and finite");
+  length_scale_ = length;
+}
+
 FieldSample Field::sample(const Vec3& y, int p) const {
+  if (uniform_) return constant_;
   FieldSample s;
   s.rho = rho_(y);
   if (matrix_) {
     s.M = matrix_(y, p);
     return s;
   }
+  if (isotropic_) {
+    s.M = Mat3::Identity() * root(s.rho, p);  // eq. (10) with D P = I
+    return s;
+  }
   const Vec3 mu = mu_(y);
   const double scale = (s.rho == 1.0 ? 1.0 : root(s.rho, p)) / mu.maxCoeff();  // eq. (10)
   s.M = (scale * mu).asDiagonal() * frame_(y);
   return s;
+}
+
+FieldJet Field::jet(const Vec3& y, int p) const {
+  FieldJet j;
+  j.value = sample(y, p);
+  if (uniform_) return j;
+  // The step: 1e-7 of the field's length (small, so that few points straddle a
+  // kink such as the cylinder field's clamp), and enough ulps of y to be resolved.
+  const double h = std::max(1e-7 * length_scale_, 1e-9 * y.cwiseAbs().maxCoeff());
+  if (isotropic_) {
+    // M = rho^(1/p) I: dM/dy_m = M (d rho/dy_m) / (p rho).
+    Vec3 g;
+    if (grad_rho_) {
+      g = grad_rho_(y);
+    } else {
+      for (int m = 0; m < 3; ++m) {
+        Vec3 a = y, b = y;
+        a[m] += h;
+        b[m] -= h;
+        g[m] = (rho_(a) - rho_(b)) / (a[m] - b[m]);
+      }
+    }
+    for (int m = 0; m < 3; ++m) j.dM[m] = j.value.M * (g[m] / (p * j.value.rho));
+    return j;
+  }
+  for (int m = 0; m < 3; ++m) {
+    Vec3 a = y, b = y;
+    a[m] += h;
+    b[m] -= h;
+    j.dM[m] = (sample(a, p).M - sample(b, p).M) / (a[m] - b[m]);
+  }
+  return j;
 }
 
 namespace {
@@ -88,23 +146,29 @@ double levy_density(const Vec3& y) {
   return std::exp(-20.0 * y.squaredNorm()) + 0.05 * s * s;
 }
 
+// grad of levy_density.
+Vec3 levy_density_gradient(const Vec3& y) {
+  const Vec3 sn(std::sin(M_PI * y.x()), std::sin(M_PI * y.y()), std::sin(M_PI * y.z()));
+  const Vec3 cs(std::cos(M_PI * y.x()), std::cos(M_PI * y.y()), std::cos(M_PI * y.z()));
+  const double s = sn.prod();
+  const Vec3 ds = M_PI * Vec3(cs.x() * sn.y() * sn.z(), sn.x() * cs.y() * sn.z(), sn.x() * sn.y() * cs.z());
+  return -40.0 * std::exp(-20.0 * y.squaredNorm()) * y + 0.1 * s * ds;
+}
+
 // The fixed rotation of BD: 30 degrees about (1, 2, 3)/|.|, chosen to break
 // the alignment of the density's symmetries with the kd-tree cuts.
 Mat3 bd_rotation() {
   return Eigen::AngleAxisd(M_PI / 6, Vec3(1, 2, 3).normalized()).toRotationMatrix();
 }
 
-}  // namespace
-
-Field make_field(const std::string& spec, const Domain& domain) {
+Field make_builtin_field(const std::string& spec, const Domain& domain) {
   const std::string name = spec.substr(0, spec.find(':'));
   const Vec3 centre = domain.bounding_box().center();
   auto one = [](const Vec3&) { return 1.0; };
   auto ones = [](const Vec3&) -> Vec3 { return Vec3::Ones(); };
-  // rho = 1 and a constant frame: eq. (10) gives a constant M, precomputed.
+  // rho = 1 and a constant frame: eq. (10) gives a constant M.
   auto constant_field = [&](const std::string& name, const Vec3& mu) {
-    const Mat3 M = (mu / mu.maxCoeff()).asDiagonal();
-    return Field(name, one, [M](const Vec3&, int) { return M; });
+    return Field::uniform(name, Mat3((mu / mu.maxCoeff()).asDiagonal()));
   };
   if (spec == "iso") return constant_field("iso", Vec3::Ones());
   // Cells twice as long along x as along y and z: shape ratio 2.
@@ -118,16 +182,14 @@ Field make_field(const std::string& spec, const Domain& domain) {
     return Field("levy", levy_density, [](const Vec3& y) { return radial_frame(y, Vec3::Zero()); }, ones);
   if (spec == "periodic") {
     // BD / Test 5: the Test 1 density, rescaled from the domain's box onto
-    // [-1,1]^3 and rotated; isotropic.
+    // [-1,1]^3 by u = R (2 (y - lo) / ext - 1) and rotated; isotropic.
     const Box b = domain.bounding_box();
     const Mat3 R = bd_rotation();
     const Vec3 lo = b.lo, ext = b.hi - b.lo;
-    return Field("periodic",
-                 [=](const Vec3& y) {
-                   const Vec3 u = (2 * (y - lo).cwiseQuotient(ext)).array() - 1.0;
-                   return levy_density(R * u);
-                 },
-                 [](const Vec3&) -> Mat3 { return Mat3::Identity(); }, ones);
+    auto map = [=](const Vec3& y) -> Vec3 { return R * Vec3((2 * (y - lo).cwiseQuotient(ext)).array() - 1.0); };
+    return Field::isotropic(
+        "periodic", [=](const Vec3& y) { return levy_density(map(y)); },
+        [=](const Vec3& y) -> Vec3 { return (R.transpose() * levy_density_gradient(map(y))).cwiseQuotient(ext / 2); });
   }
   if (spec == "cylinder") {
     // Test 2: axis z; d = distance to it. mu_1 = 1 along the axis,
@@ -156,6 +218,14 @@ Field make_field(const std::string& spec, const Domain& domain) {
   }
   throw InputError("unknown field '" + spec +
                    "' (expected iso, constant, radial[:cx,cy,cz], levy, cylinder, periodic)");
+}
+
+}  // namespace
+
+Field make_field(const std::string& spec, const Domain& domain) {
+  Field f = make_builtin_field(spec, domain);
+  f.set_length_scale(domain.diagonal() > 0 ? domain.diagonal() : 1.0);
+  return f;
 }
 
 double seed_density(const Field& field, const Vec3& y, int p) {

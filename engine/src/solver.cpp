@@ -18,12 +18,29 @@ const char* to_string(Termination t) {
   return "unknown";
 }
 
+const char* to_string(Criterion c) {
+  switch (c) {
+    case Criterion::None: return "none";
+    case Criterion::Energy: return "energy";
+    case Criterion::Gradient: return "gradient";
+    case Criterion::Displacement: return "displacement";
+  }
+  return "unknown";
+}
+
 void SolverOptions::validate() const {
   if (p < 2 || p % 2) throw std::invalid_argument("p must be an even integer >= 2 (got " + std::to_string(p) + ")");
   if (p > 32) throw std::invalid_argument("p must be at most 32 (got " + std::to_string(p) + ")");
   if (lloyd_iterations < 0) throw std::invalid_argument("lloyd iterations must be >= 0");
   if (max_iterations < 0) throw std::invalid_argument("max iterations must be >= 0");
   if (!(tolerance > 0) || !std::isfinite(tolerance)) throw std::invalid_argument("tolerance must be positive");
+  if (!(energy_tolerance >= 0) || !std::isfinite(energy_tolerance))
+    throw std::invalid_argument("energy tolerance must be >= 0");
+  if (!(warm_start_tolerance >= 0) || !std::isfinite(warm_start_tolerance))
+    throw std::invalid_argument("warm-start energy tolerance must be >= 0");
+  if (!(gradient_tolerance >= 0) || !std::isfinite(gradient_tolerance))
+    throw std::invalid_argument("gradient tolerance must be >= 0");
+  if (window < 1) throw std::invalid_argument("the energy window must be >= 1 iteration");
   if (memory < 1) throw std::invalid_argument("L-BFGS memory must be >= 1");
   if (cubature_margin < 0 || cubature_margin > 8) throw std::invalid_argument("cubature margin must be in 0..8");
 }
@@ -41,15 +58,24 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   const double h = std::cbrt(region.volume() / std::max<std::size_t>(seeds.size(), 1));
   const double step_tol = options.tolerance * h;
 
-  auto add = [&](const StageResult& s) {
+  bool settled = false;  // a descent stage ended otherwise than converged
+  auto add = [&](const char* stage, int p, const StageResult& s) {
     result.iterations += s.iterations;
     result.evaluations += s.evaluations;
-    result.status = s.status;
+    result.stages.push_back({stage, p, s.status, s.criterion, s.iterations});
+    const bool descent = std::string(stage) == "descent";
+    if (!settled && (descent || s.status == Termination::Stopped) && s.status != Termination::Converged) {
+      result.status = s.status;
+      settled = true;
+    }
   };
-  if (options.lloyd_iterations > 0) add(lloyd(seeds, region, field, options, step_tol, record));
+  SolverOptions warm = options;
+  warm.energy_tolerance = options.warm_start_tolerance;
+  if (options.lloyd_iterations > 0) add("lloyd", 2, lloyd(seeds, region, field, warm, step_tol, record));
   for (int p = options.progressive ? 2 : options.p; p <= options.p && result.status != Termination::Stopped; p += 2) {
     const LpEnergy energy(field, p, options.cubature_margin);
-    add(descend(seeds, full_objective(region, energy), region.box, p, options, step_tol, record));
+    add("descent", p, descend(seeds, full_objective(region, energy), region.box, p, p < options.p ? warm : options,
+                              step_tol, record));
   }
   result.seeds = std::move(seeds);
   return result;

@@ -26,6 +26,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
   std::vector<std::vector<Vec3>> seeds(nodes);  // each node's result, written by its own task
   std::vector<double> seconds(nodes, 0.0);
   std::vector<int> leaf_iterations(nodes, 0), leaf_evaluations(nodes, 0);
+  std::vector<Termination> leaf_status(nodes, Termination::Converged);
   std::vector<MergeReport> merged(nodes);
   SolverOptions leaf_solver = options.solver;
   leaf_solver.on_iteration = nullptr;
@@ -40,6 +41,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
       seeds[n] = std::move(r.seeds);
       leaf_iterations[n] = r.iterations;
       leaf_evaluations[n] = r.evaluations;
+      leaf_status[n] = r.status;
       seconds[n] = since(start);
       return;
     }
@@ -58,6 +60,8 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
   out.report.optimise_wall_seconds = since(t0);
   out.seeds = std::move(seeds[0]);
   for (int n = 0; n < nodes; ++n) {
+    const Termination status = out.tree.node[n].leaf() ? leaf_status[n] : merged[n].status;
+    if (out.report.status == Termination::Converged) out.report.status = status;
     if (out.tree.node[n].leaf()) {
       ++out.report.leaves;
       out.report.leaves_seconds += seconds[n];
@@ -72,6 +76,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
     }
   }
   out.report.merge = std::move(merged);
+  out.report.leaf_status = std::move(leaf_status);
   return out;
 }
 

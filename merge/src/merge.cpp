@@ -52,6 +52,7 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   report.iterations += r.iterations;
   report.evaluations += r.evaluations;
   report.energy_after = r.final_energy;
+  report.status = r.status;
   // A seed outside its ball (by rounding) is brought back onto it, so that the
   // Delaunay tetrahedra without a junction seed, and with them every cell
   // beyond V1, stay exactly as they were.

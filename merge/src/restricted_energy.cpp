@@ -27,18 +27,17 @@ Evaluation RestrictedEnergy::operator()(const std::vector<Vec3>& moving) const {
   std::vector<Vec3> seeds = local_;
   std::copy(moving.begin(), moving.end(), seeds.begin());
   const RestrictedDiagram rvd(Region::of_box(parent_), seeds);
-  // Vbar: energies, gradients and both halves of every facet term; V1: the
-  // energies alone, since Vbar's facets carry all of eq. (29).
+  const Neighbours& nb = rvd.neighbours();
+  // Vbar u V1: energies and derivatives (V1's energies move with Vbar's seeds).
   std::vector<CellIntegrals> cell(summed_);
-  std::vector<std::vector<FacetTerm>> facets(moving_);
+  std::vector<Vec3> cross(nb.offset[summed_]);  // dE_i/dx_k, laid out as the adjacency
   parallel_for(summed_, [&](std::size_t i) {
     thread_local std::vector<ConvexCell> pieces;
     const int c = static_cast<int>(i);
     rvd.cell(c, pieces);
-    if (c < moving_) cell[i] = energy_.integrate(c, seeds, pieces, &facets[i]);
-    else cell[i].energy = energy_.energy(c, seeds, pieces);
+    cell[i] = energy_.integrate(c, seeds, pieces, nb, cross.data() + nb.offset[c]);
   });
-  std::vector<double> weight(seeds.size(), 0.0);  // p_i on Vbar u V1, 0 on V2
+  std::vector<double> weight(summed_);  // p_i on Vbar, 1 on V1
   for (int i = 0; i < summed_; ++i) weight[i] = i < moving_ ? penalty(i, seeds[i]) : 1.0;
 
   Evaluation ev;
@@ -46,13 +45,7 @@ Evaluation RestrictedEnergy::operator()(const std::vector<Vec3>& moving) const {
   ev.cell.resize(moving_);
   for (int i = 0; i < summed_; ++i) ev.energy += weight[i] * cell[i].energy;  // eq. (9)
   for (int j = 0; j < moving_; ++j) {
-    Vec3 volume_term = cell[j].gradient;
-    Vec3 g = Vec3::Zero();
-    for (const FacetTerm& t : facets[j]) {
-      volume_term -= t.own - t.other;
-      g += weight[j] * t.own - weight[t.neighbour] * t.other;  // eqs. (27)-(29)
-    }
-    g += weight[j] * volume_term;
+    Vec3 g = weight[j] * cell[j].gradient;
     const Vec3 d = seeds[j] - origin_[j];
     const double dist = d.norm(), out = dist - radius_[j];
     if (out > 0 && dist > 0) g += cell[j].energy * (2 * kappa_ * out / (h_ * h_)) * (d / dist);
@@ -60,7 +53,10 @@ Evaluation RestrictedEnergy::operator()(const std::vector<Vec3>& moving) const {
     ev.cell[j] = cell[j];
     ev.cell[j].hessian *= weight[j];
   }
-  ev.topology = rvd.neighbours().hash();
+  for (int i = 0; i < summed_; ++i)
+    for (int s = nb.offset[i]; s < nb.offset[i + 1]; ++s)
+      if (nb.index[s] < moving_) ev.gradient[nb.index[s]] += weight[i] * cross[s];
+  ev.topology = nb.hash();
   return ev;
 }
 

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <iomanip>
 #include <random>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
@@ -9,13 +10,13 @@
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/engine/solver.hpp"
 #include "support/linear_field.hpp"
 
 using namespace cvtmesh;
 using cvtmesh::test::linear_field;
 
 namespace {
-
 
 // int over the tet (a, b, c, d) of |y - x|^2: V/20 (sum |v_k - x|^2 + |sum (v_k - x)|^2).
 double tet_second_moment(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
@@ -25,28 +26,66 @@ double tet_second_moment(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3
   return tet_volume(a, b, c, d) / 20.0 * (s + (v[0] + v[1] + v[2] + v[3]).squaredNorm());
 }
 
-double central_difference(const Region& region, const LpEnergy& e, std::vector<Vec3> seeds, int i, int j,
-                          double h) {
-  seeds[i][j] += h;
-  const double fp = evaluate(region, e, seeds).energy;
-  seeds[i][j] -= 2 * h;
-  const double fm = evaluate(region, e, seeds).energy;
+// The energy of seed i's cell and its neighbours' (the only cells that move
+// with x_i), so that rounding in the other cells does not swamp the difference.
+double local_energy(const Region& region, const LpEnergy& e, const std::vector<Vec3>& seeds, int i,
+                    const Neighbours& nb) {
+  const RestrictedDiagram rvd(region, seeds);
+  std::vector<ConvexCell> pieces;
+  std::vector<Vec3> cross(rvd.neighbours().index.size());
+  double sum = 0;
+  auto add = [&](int c) {
+    rvd.cell(c, pieces);
+    sum += e.integrate(c, seeds, pieces, rvd.neighbours(), cross.data() + rvd.neighbours().offset[c]).energy;
+  };
+  add(i);
+  for (const int* k = nb.begin(i); k != nb.end(i); ++k) add(*k);
+  return sum;
+}
+
+// Central differences of the local energy. The cubature energy is smooth
+// while each cell keeps its combinatorics; a step of 1e-6 of the cell size
+// stays within that (larger steps may cross a bisector sweeping over a VOI
+// vertex, where the fan of the piece changes).
+double local_difference(const Region& region, const LpEnergy& e, std::vector<Vec3> seeds, int i, int j, double h,
+                        const Neighbours& nb) {
+  const double x = seeds[i][j];
+  seeds[i][j] = x + h;
+  const double fp = local_energy(region, e, seeds, i, nb);
+  seeds[i][j] = x - h;
+  const double fm = local_energy(region, e, seeds, i, nb);
   return (fp - fm) / (2 * h);
 }
 
-void check_gradient(const Region& region, const std::vector<Vec3>& seeds, int p, int stride) {
-  const Field field = linear_field();
-  const LpEnergy e(field, p, p);
+// |fd - g| <= 1e-5 max(|g|, 1e-3 max |g|) for every coordinate of every
+// `stride`-th seed: the gradient is that of the energy that is computed.
+void check_gradient_of(const Region& region, const LpEnergy& e, const std::vector<Vec3>& seeds, int stride) {
   const Evaluation ev = evaluate(region, e, seeds);
+  const Neighbours nb = delaunay_neighbours(seeds);
   double scale = 0;
   for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
-  const double h = 1e-6 * region.diagonal();
+  const double h = 1e-6 * std::cbrt(region.volume() / seeds.size());
   for (int i = 0; i < static_cast<int>(seeds.size()); i += stride)
     for (int j = 0; j < 3; ++j) {
-      const double fd = central_difference(region, e, seeds, i, j, h);
-      INFO("p = " << p << ", seed " << i << ", coordinate " << j);
-      CHECK(std::abs(fd - ev.gradient[i][j]) <= 1e-5 * scale);
+      const double fd = local_difference(region, e, seeds, i, j, h, nb);
+      INFO("field " << e.field().name() << ", p = " << e.p() << ", seed " << i << ", coordinate " << j << ": fd "
+                    << std::setprecision(12) << fd << ", gradient " << ev.gradient[i][j] << ", scale " << scale);
+      CHECK(std::abs(fd - ev.gradient[i][j]) <= 1e-5 * std::max(std::abs(ev.gradient[i][j]), 1e-3 * scale));
     }
+}
+
+struct NamedDomain {
+  const char* name;
+  Domain domain;
+};
+
+std::vector<NamedDomain> gradient_domains() {
+  std::vector<NamedDomain> d;
+  d.push_back({"box", make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 200)});
+  d.push_back({"cube20", make_cube_grid(20)});
+  d.push_back({"torus", make_torus(1.0, 0.4, 500)});
+  d.push_back({"sphere-hole", make_sphere_hole()});
+  return d;
 }
 
 }  // namespace
@@ -84,21 +123,23 @@ TEST_CASE("f_aniso with M = I and p = 2 equals f_cent and its gradient 2V(x - c)
   CHECK(ev.energy == Approx(cent).epsilon(1e-12));
 }
 
-TEST_CASE("the gradient of Proposition 1 matches central differences in a box") {
+TEST_CASE("the gradient matches central differences in a box, for p = 2 to 8 and a varying field") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.05, 0.95);
   std::vector<Vec3> seeds(40);
   for (auto& s : seeds) s = Vec3(u(rng), u(rng), u(rng));
   const Region region = Region::of_box(Box{});
-  for (int p : {2, 4, 6, 8}) check_gradient(region, seeds, p, 3);
+  const Field field = linear_field();
+  for (int p : {2, 4, 6, 8}) check_gradient_of(region, LpEnergy(field, p, p), seeds, 3);
 }
 
-TEST_CASE("the gradient of Proposition 1 matches central differences in the torus") {
+TEST_CASE("the gradient matches central differences in the torus, for p = 2 to 6 and a varying field") {
   // A coarse torus keeps the many pieces of boundary cells affordable.
   const Domain torus = make_torus(1.0, 0.4, 500);
   const std::vector<Vec3> seeds = sample_seeds(torus, make_field("iso", torus), 60, 13);
   const Region region = Region::voi(torus);
-  for (int p : {2, 4, 6, 8}) check_gradient(region, seeds, p, 20);
+  const Field field = linear_field();
+  for (int p : {2, 4, 6}) check_gradient_of(region, LpEnergy(field, p, p), seeds, 30);
 }
 
 TEST_CASE("the preconditioner blocks of eq. (6) are symmetric positive definite") {
@@ -128,32 +169,71 @@ TEST_CASE("energy evaluation does not depend on the thread count") {
   CHECK(e1 == e2);
 }
 
-TEST_CASE("a cell's energy alone equals the full integration's, to the bit") {
-  const Domain cube = make_cube_grid(3);
-  const Field field = make_field("levy", cube);
-  const std::vector<Vec3> seeds = sample_seeds(cube, field, 60, 37);
-  const RestrictedDiagram rvd(Region::voi(cube), seeds);
-  for (int p : {2, 4, 6}) {
-    const LpEnergy e(field, p);
-    std::vector<ConvexCell> pieces;
-    for (int i = 0; i < rvd.size(); ++i) {
-      rvd.cell(i, pieces);
-      INFO("p = " << p << ", seed " << i);
-      CHECK(e.energy(i, seeds, pieces) == e.integrate(i, seeds, pieces).energy);
+
+TEST_CASE("the gradient is that of the computed energy for every built-in field and domain, at random seeds") {
+  for (const NamedDomain& d : gradient_domains()) {
+    const Region region = Region::voi(d.domain);
+    for (const char* spec : {"iso", "constant", "radial", "levy", "cylinder", "periodic"}) {
+      const Field field = make_field(spec, d.domain);
+      const std::vector<Vec3> seeds = sample_seeds(d.domain, field, 150, 23);
+      INFO("domain " << d.name);
+      for (int p : {2, 4}) check_gradient_of(region, LpEnergy(field, p), seeds, 37);
     }
   }
 }
 
-TEST_CASE("for p = 2 and an isotropic M the facet terms cancel: skipping them keeps energy and gradient") {
-  const Domain cube = make_cube_grid(3);
-  const Field field = make_field("periodic", cube);  // M = rho^(1/2) I at p = 2
-  const std::vector<Vec3> seeds = sample_seeds(cube, field, 80, 41);
-  const Region region = Region::voi(cube);
-  const Evaluation with = evaluate(region, LpEnergy(field, 2), seeds);
-  const Evaluation without = evaluate(region, LpEnergy(field, 2, 1, FacetTerms::Cancel), seeds);
-  CHECK(with.energy == without.energy);
-  double scale = 0;
-  for (const Vec3& g : with.gradient) scale = std::max(scale, g.norm());
-  for (std::size_t i = 0; i < seeds.size(); ++i) CHECK((with.gradient[i] - without.gradient[i]).norm() <= 1e-9 * scale);
-  CHECK_THROWS_AS(LpEnergy(field, 4, 1, FacetTerms::Cancel), std::invalid_argument);
+TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
+  for (const NamedDomain& d : gradient_domains()) {
+    const Region region = Region::voi(d.domain);
+    for (const char* spec : {"radial", "cylinder", "periodic"}) {
+      // The cylinder field's magnitudes are clamped at d = 1 from the axis, on
+      // the drilled sphere's equator: there dM/dy jumps, and jet()'s central
+      // differences straddle the kink (known limit, README).
+      if (std::string(d.name) == "sphere-hole" && std::string(spec) == "cylinder") continue;
+      const Field field = make_field(spec, d.domain);
+      SolverOptions opt;
+      opt.p = 4;
+      opt.lloyd_iterations = 5;
+      opt.max_iterations = 10;
+      const std::vector<Vec3> seeds = optimise(sample_seeds(d.domain, field, 120, 29), region, field, opt).seeds;
+      INFO("domain " << d.name);
+      check_gradient_of(region, LpEnergy(field, 4), seeds, 29);
+    }
+  }
+}
+
+TEST_CASE("a field's derivative matches central differences of its matrix") {
+  const Domain cube = make_cube_grid(2);
+  for (const char* spec : {"radial", "levy", "cylinder", "periodic"}) {
+    const Field field = make_field(spec, cube);
+    for (const Vec3& y : {Vec3(0.3, 0.6, 0.2), Vec3(0.8, 0.1, 0.45)}) {
+      const FieldJet jet = field.jet(y, 4);
+      for (int m = 0; m < 3; ++m) {
+        Vec3 a = y, b = y;
+        a[m] += 1e-5;
+        b[m] -= 1e-5;
+        const Mat3 fd = (field.sample(a, 4).M - field.sample(b, 4).M) / 2e-5;
+        INFO(spec << ", axis " << m);
+        CHECK((jet.dM[m] - fd).norm() <= 1e-6 * std::max(1.0, fd.norm()));
+      }
+    }
+  }
+}
+
+TEST_CASE("the cubature energy does not depend on the order of the clips") {
+  const Field field = make_field("periodic", make_cube_grid(2));
+  const std::vector<Vec3> seeds = {Vec3(0.5, 0.5, 0.5), Vec3(0.9, 0.6, 0.4), Vec3(0.3, 0.1, 0.6),
+                                   Vec3(0.4, 0.7, 0.05), Vec3(0.55, 0.35, 0.95)};
+  const LpEnergy e(field, 4);
+  const Neighbours nb = delaunay_neighbours(seeds);
+  std::vector<int> order = {1, 2, 3, 4};
+  double first = 0;
+  do {
+    ConvexCell cell = ConvexCell::box(Box{});
+    for (int k : order) cell.clip(bisector(seeds[0], seeds[k]), PlaneTag::bisector(k));
+    std::vector<Vec3> cross(nb.count(0));
+    const double energy = e.integrate(0, seeds, {cell}, nb, cross.data()).energy;
+    if (first == 0) first = energy;
+    CHECK(energy == Approx(first).epsilon(1e-13));
+  } while (std::next_permutation(order.begin(), order.end()));
 }

@@ -98,3 +98,59 @@ TEST_CASE("invalid solver options are rejected") {
   opt.tolerance = -1;
   CHECK_THROWS_AS(opt.validate(), std::invalid_argument);
 }
+
+TEST_CASE("a stage stops at the first convergence test that holds, and says which") {
+  const Domain cube = make_cube_grid(3);
+  const Field field = make_field("radial", cube);
+  const Region region = Region::voi(cube);
+  const auto start = sample_seeds(cube, field, 80, 37);
+  SolverOptions opt;
+  opt.p = 2;
+  opt.lloyd_iterations = 0;
+  opt.max_iterations = 200;
+  opt.gradient_tolerance = 0;
+  opt.tolerance = 1e-12;
+  SECTION("energy: a loose tolerance stops after one window") {
+    opt.energy_tolerance = 1.0;
+    const SolveResult r = optimise(start, region, field, opt);
+    REQUIRE(r.stages.size() == 1);
+    CHECK(r.status == Termination::Converged);
+    CHECK(r.stages[0].criterion == Criterion::Energy);
+    CHECK(r.stages[0].iterations == opt.window);
+  }
+  SECTION("gradient: a tolerance of 1 stops once the gradient has shrunk") {
+    opt.energy_tolerance = 0;
+    opt.gradient_tolerance = 1.0;
+    const SolveResult r = optimise(start, region, field, opt);
+    CHECK(r.stages[0].criterion == Criterion::Gradient);
+    CHECK(r.history.back().grad_norm <= r.history.front().grad_norm * 1.0 + 1e-300);
+    CHECK(r.stages[0].iterations < opt.max_iterations);
+  }
+  SECTION("no test enabled: the cap ends the stage") {
+    opt.energy_tolerance = 0;
+    opt.max_iterations = 5;
+    const SolveResult r = optimise(start, region, field, opt);
+    CHECK(r.status == Termination::MaxIterations);
+    CHECK(r.stages[0].criterion == Criterion::None);
+    CHECK(r.iterations == 5);
+  }
+}
+
+TEST_CASE("at the defaults every descent stage converges before its cap") {
+  const Domain cube = make_cube_grid(3);
+  for (const char* spec : {"iso", "constant", "periodic"}) {
+    const Field field = make_field(spec, cube);
+    SolverOptions opt;
+    opt.p = 4;
+    const SolveResult r = optimise(sample_seeds(cube, field, 200, 41), Region::voi(cube), field, opt);
+    INFO(spec);
+    CHECK(r.status == Termination::Converged);
+    REQUIRE(r.stages.size() == 3);  // Lloyd, p = 2, p = 4
+    CHECK(r.stages[0].stage == "lloyd");  // a warm start: it may use its whole budget
+    for (std::size_t k = 1; k < r.stages.size(); ++k) {
+      CHECK(r.stages[k].status == Termination::Converged);
+      CHECK(r.stages[k].criterion != Criterion::None);
+      CHECK(r.stages[k].iterations < opt.max_iterations);
+    }
+  }
+}

@@ -72,7 +72,10 @@ struct Report {
   bool valid = false;  ///< the mesh tiles the VOI and every cell is closed
   double wall_seconds = 0;
   int iterations = 0, evaluations = 0;  ///< hierarchical: summed over leaves and merges
-  std::string status;  ///< converged, max_iterations, line_search_failed, stopped; hierarchical: heuristic
+  /// converged, max_iterations, line_search_failed, stopped. Hierarchical:
+  /// converged when every leaf and merge converged, else the first other status.
+  std::string status;
+  std::vector<StageSummary> stages;  ///< exact method: how each stage ended
   Statistics grad_norm, shape_ratio;
   std::vector<IterationRecord> history;
   std::vector<QualityStat> quality;  ///< finite-volume quality (see quality.hpp)
@@ -81,6 +84,7 @@ struct Report {
   int leaves = 0, merges = 0, junction_seeds = 0, removed_seeds = 0, bounding_box_seeds = 0;
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< split, leaves, merges, postprocess
   int leaf_iterations = 0, leaf_evaluations = 0, merge_iterations = 0, merge_evaluations = 0;
+  std::vector<std::pair<std::string, int>> leaf_status, merge_status;  ///< counts by status
 };
 
 struct Result {

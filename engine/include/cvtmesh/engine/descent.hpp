@@ -17,6 +17,7 @@ namespace cvtmesh {
 
 struct StageResult {
   Termination status = Termination::Converged;
+  Criterion criterion = Criterion::None;
   int iterations = 0;
   int evaluations = 0;
   double initial_energy = 0;  ///< at the starting point

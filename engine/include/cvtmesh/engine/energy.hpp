@@ -2,21 +2,37 @@
 //
 //   f_CVT(x) = sum_i E_i,   E_i = int_{V_i} ||M(y) (y - x_i)||_p^p dy          eq. (1), (5)
 //
-// and its gradient (Proposition 1): a volume term and one term per bisector facet,
+// computed by cubature: each piece of a restricted cell is cut into tetrahedra
+// T joining the seed x_i to the triangles of its faces (cell_fan.hpp), and
 //
-//   dE/dx_i = -p int_{V_i} M^T r^(p-1) dy,  r = M(y)(y - x_i)                  (*)
-//           + sum_k int_{G_ik} (||M(z)(z-x_i)||_p^p - ||M(z)(z-x_k)||_p^p)
-//                              (z - x_i) / |x_k - x_i| dz,
+//   E_i^h = sum_T |T| sum_q w_q f_i(y_q),  y_q = sum_j l_qj v_j(T),  f_i(y) = ||M(y)(y - x_i)||_p^p.
 //
-// with the block-diagonal Hessian approximation of eq. (6),
+// The gradient is that of E^h itself, so that the line search sees the
+// derivative of the number it minimises. The cell's vertices v are
+// intersections of three planes (bisectors of x_i and a neighbour x_k, or
+// fixed walls and VOI faces); when the seeds move, so do the bisector vertices,
+// the fan's volumes and the cubature points with them:
+//
+//   dE_i^h/dx_j = [j = i] (sum_T |T| sum_q w_q df_i/dx_i(y_q) + dE_i^h/dc)  (volume, apex terms)
+//               + sum_v (dE_i^h/dv) dv/dx_j,                                 (vertex terms)
+//   df_i/dx_i = -p M^T r^(p-1),   df_i/dy = p M^T r^(p-1) + p [(dM/dy_m (y - x_i)) . r^(p-1)]_m,
+//
+// with r = M(y)(y - x_i) and c = x_i the apex of the tetrahedra. A vertex v on planes n_r . v = d_r (rows of A) moves
+// by A dv = -dF/dx dx; for the bisector F = (x_k - x_i) . v - (|x_k|^2 - |x_i|^2)/2,
+// dF/dx_i = x_i - v and dF/dx_k = v - x_k. With lambda = A^-T dE/dv the vertex
+// gives  lambda_r (v - x_i)  to dE_i/dx_i and  -lambda_r (v - x_k)  to dE_i/dx_k.
+// As the rule refines, the vertex terms tend to the facet terms of
+// Proposition 1: int_{G_ik} (f_i - f_k)(z)(z - x_i)/|x_k - x_i| dz.
+//
+// The block-diagonal Hessian approximation of eq. (6) preconditions the solver:
 //   H_i = p (p-1) int_{V_i} M^T diag(r^(p-2)) M dy.
 // With M = I and p = 2 this is f_CVT^cent (eq. 3); with M = sqrt(rho) I, f_CVT^dens (eq. 4).
-// Facets on the region's boundary do not move with the seeds: no term.
 #pragma once
 #include <vector>
 
 #include "cvtmesh/engine/convex_cell.hpp"
 #include "cvtmesh/engine/cubature.hpp"
+#include "cvtmesh/engine/delaunay.hpp"
 #include "cvtmesh/engine/field.hpp"
 
 namespace cvtmesh {
@@ -24,7 +40,7 @@ namespace cvtmesh {
 /// Integrals over one restricted cell.
 struct CellIntegrals {
   double energy = 0;
-  Vec3 gradient = Vec3::Zero();
+  Vec3 gradient = Vec3::Zero();  ///< dE_i/dx_i (dE_i/dx_k go to the neighbours' slots)
   Mat3 hessian = Mat3::Zero();  ///< eq. (6)
   double volume = 0;
   double mass = 0;              ///< int rho
@@ -33,46 +49,30 @@ struct CellIntegrals {
   Mat3 covariance = Mat3::Zero(); ///< int (y-c)(y-c)^T / volume (shape ratio)
 };
 
-/// The two halves of a bisector facet's term in Proposition 1, seen from
-/// seed i: own = int f_i(z) (z - x_i)/|x_k - x_i|, other = the same with f_k.
-/// dE_i/dx_i gets +own, dE_k/dx_i gets -other (the restricted energy of
-/// eq. (9) weighs them by different penalties, eqs. 27-29).
-struct FacetTerm {
-  int neighbour = -1;
-  Vec3 own = Vec3::Zero();
-  Vec3 other = Vec3::Zero();
-};
-
-/// Whether the facet terms of Proposition 1 are integrated. With p = 2 and M a
-/// multiple of the identity, ||M(z)(z - x_i)||^2 = ||M(z)(z - x_k)||^2 on the
-/// bisector (|z - x_i| = |z - x_k|): the two halves cancel, and Lloyd's f_dens
-/// (eq. 4) skips them.
-enum class FacetTerms { Integrate, Cancel };
+/// What integrate computes: everything, or (Lloyd) the energy and moments alone.
+enum class Derivatives { Gradient, None };
 
 class LpEnergy {
  public:
-  /// p: even >= 2. The rules have degree p + margin (rounded up to odd) on
-  /// cells and on facets: with margin 1, exact for a constant M (the cell
-  /// integrand has degree p, the facet one p + 1) with a degree to spare on cells.
-  /// FacetTerms::Cancel requires p = 2 (and is exact only for an isotropic M).
-  LpEnergy(const Field& field, int p, int margin = 1, FacetTerms facet_terms = FacetTerms::Integrate);
+  /// p: even >= 2. The volume rule has degree p + margin (rounded up to odd):
+  /// with margin 1 exact for a constant M, whose integrand has degree p.
+  LpEnergy(const Field& field, int p, int margin = 1, Derivatives derivatives = Derivatives::Gradient);
 
   int p() const { return p_; }
   const Field& field() const { return field_; }
 
-  /// seeds: all N seeds; pieces: seed i's restricted cell.
-  /// facets: if given, receives one FacetTerm per bisector neighbour (none when they cancel).
+  /// seeds: all N seeds; pieces: seed i's restricted cell; neighbours: the
+  /// Delaunay adjacency of seeds. cross: count(i) slots in the order of
+  /// neighbours.begin(i), set to dE_i/dx_k (zero where k does not bound the
+  /// cell); may be null with Derivatives::None.
   CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                          std::vector<FacetTerm>* facets = nullptr) const;
-  /// E_i alone (no gradient, facet terms or moments), equal to integrate's to the bit.
-  double energy(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces) const;
+                          const Neighbours& neighbours, Vec3* cross) const;
 
  private:
   const Field& field_;
   int p_;
-  FacetTerms facet_terms_;
+  Derivatives derivatives_;
   SimplexRule volume_rule_;
-  SimplexRule facet_rule_;
 };
 
 }  // namespace cvtmesh

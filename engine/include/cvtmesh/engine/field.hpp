@@ -7,6 +7,7 @@
 // in the rotation nor cheap (an iterative solve at every cubature point), and
 // any scalar normalisation only rescales the density.
 #pragma once
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,9 +23,17 @@ struct FieldSample {
   Mat3 M = Mat3::Identity();  ///< anisotropy matrix of eq. (5)
 };
 
+/// The field and its first derivatives in y at a point (the gradient of the
+/// discrete energy moves the cubature points, see energy.hpp).
+struct FieldJet {
+  FieldSample value;
+  std::array<Mat3, 3> dM{Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};  ///< dM[m] = dM/dy_m
+};
+
 class Field {
  public:
   using Scalar = std::function<double(const Vec3&)>;
+  using Gradient = std::function<Vec3(const Vec3&)>;
   using Frame = std::function<Mat3(const Vec3&)>;
   using Magnitudes = std::function<Vec3(const Vec3&)>;
   using Matrix = std::function<Mat3(const Vec3&, int p)>;
@@ -33,10 +42,26 @@ class Field {
   Field(std::string name, Scalar rho, Frame frame, Magnitudes mu);
   /// A user matrix field M(y, p) directly, with the density used for sampling and Lloyd.
   Field(std::string name, Scalar rho, Matrix M);
+  /// rho = 1 and a constant M everywhere.
+  static Field uniform(std::string name, const Mat3& M);
+  /// eq. (10) with the identity frame and equal magnitudes: M = rho^(1/p) I.
+  /// grad_rho, if given, is rho's gradient; otherwise it is taken by central differences.
+  static Field isotropic(std::string name, Scalar rho, Gradient grad_rho = {});
 
   FieldSample sample(const Vec3& y, int p) const;
+  /// The sample and dM/dy: zero for a uniform field; M grad(rho) / (p rho) for an
+  /// isotropic one; otherwise central differences of M with a step of 1e-7 of
+  /// the length scale (truncation and rounding both below 1e-8 relative for a
+  /// field smooth on that scale; wrong within a step of a kink of M).
+  FieldJet jet(const Vec3& y, int p) const;
+  /// Whether M depends on y at all (a uniform field is never sampled by the energy).
+  bool varies() const { return !uniform_; }
   double density(const Vec3& y) const { return rho_(y); }
   const std::string& name() const { return name_; }
+  /// The length over which the field varies (the step of jet's differences); make_field
+  /// sets the domain's diagonal, and a field built by hand should be given one.
+  double length_scale() const { return length_scale_; }
+  void set_length_scale(double length);
 
  private:
   std::string name_;
@@ -44,6 +69,11 @@ class Field {
   Frame frame_;
   Magnitudes mu_;
   Matrix matrix_;
+  Gradient grad_rho_;
+  bool uniform_ = false;
+  bool isotropic_ = false;
+  FieldSample constant_;
+  double length_scale_ = 1;
 };
 
 /// A built-in field by spec: iso, constant, radial[:cx,cy,cz], levy, cylinder,

@@ -14,6 +14,9 @@ namespace cvtmesh {
 enum class Descent { LBFGS, Steepest };
 enum class Termination { Converged, MaxIterations, LineSearchFailed, Stopped };
 const char* to_string(Termination t);
+/// Which test ended a converged stage.
+enum class Criterion { None, Energy, Gradient, Displacement };
+const char* to_string(Criterion c);
 
 /// One accepted iteration.
 struct IterationRecord {
@@ -29,9 +32,18 @@ struct IterationRecord {
 struct SolverOptions {
   int p = 2;                 ///< target power, even >= 2
   int lloyd_iterations = 20; ///< 0 skips Lloyd
-  int max_iterations = 50;   ///< per descent stage
-  /// Stop a stage when the largest seed displacement of a step falls below
-  /// tolerance * (volume / N)^(1/3).
+  int max_iterations = 1000; ///< per descent stage, a safety net
+  /// A stage has converged when the first of three tests holds (caps are a safety net):
+  /// - energy: over the last `window` iterations it fell by at most
+  ///   window * energy_tolerance * |E| (relative decrease per iteration);
+  /// - gradient: |grad E| <= gradient_tolerance * |grad E| at the stage's start;
+  /// - displacement: the largest seed step is below tolerance * (volume / N)^(1/3).
+  /// Lloyd and the stages below the target p are warm starts of the last stage:
+  /// they use warm_start_tolerance in the energy test instead.
+  double energy_tolerance = 5e-5;
+  double warm_start_tolerance = 2e-4;
+  double gradient_tolerance = 1e-3;
+  int window = 10;
   double tolerance = 1e-3;
   Descent descent = Descent::LBFGS;
   int memory = 7;             ///< L-BFGS pairs
@@ -44,12 +56,25 @@ struct SolverOptions {
   void validate() const;
 };
 
+/// How one stage ended.
+struct StageSummary {
+  std::string stage;  ///< "lloyd" or "descent"
+  int p = 2;
+  Termination status = Termination::Converged;
+  Criterion criterion = Criterion::None;  ///< for a converged stage
+  int iterations = 0;
+};
+
 struct SolveResult {
   std::vector<Vec3> seeds;
   std::vector<IterationRecord> history;
+  std::vector<StageSummary> stages;
   int iterations = 0;   ///< accepted iterations, all stages
   int evaluations = 0;  ///< energy+gradient evaluations, all stages
-  Termination status = Termination::Converged;  ///< of the last stage
+  /// Converged when every descent stage converged, else the first other
+  /// ending among them (Lloyd is a warm start of lloyd_iterations at most; a
+  /// stop during it is reported too).
+  Termination status = Termination::Converged;
 };
 
 /// seeds: initial N points. Runs Lloyd then the progressive descent.

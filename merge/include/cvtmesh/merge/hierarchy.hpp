@@ -26,6 +26,9 @@ struct HierarchyReport {
   double merges_seconds = 0;  ///< summed over merge tasks
   double optimise_wall_seconds = 0;
   std::vector<MergeReport> merge;  ///< by tree node, for inner nodes
+  std::vector<Termination> leaf_status;  ///< by tree node, for leaves
+  /// Converged when every leaf and merge converged, else the first other status (in node order).
+  Termination status = Termination::Converged;
 };
 
 struct HierarchyResult {

@@ -11,7 +11,7 @@ namespace cvtmesh {
 struct MergeOptions {
   bool reoptimise = true;  ///< false: concatenation only (the "before" of Tables I-II)
   double kappa = 100;      ///< penalty stiffness outside the constraint balls
-  int max_iterations = 10;  ///< per round
+  int max_iterations = 10;  ///< per round, a cap: rounds stop by the solver's convergence tests
   /// Rounds of re-optimisation: each finds the junction and its constraint
   /// balls anew around the seeds' current places, so that junction seeds can
   /// travel farther than one ball (often a small fraction of the spacing in a
@@ -28,6 +28,8 @@ struct MergeReport {
   double energy_before = 0;    ///< f_restrict at the concatenated seeds (first round)
   double energy_after = 0;     ///< f_restrict after the last round (its own junction)
   int iterations = 0, evaluations = 0;
+  /// Of the last round's descent (Converged when no junction or no re-optimisation).
+  Termination status = Termination::Converged;
 };
 
 /// seeds: both children's seeds, concatenated; updated in place. solver gives

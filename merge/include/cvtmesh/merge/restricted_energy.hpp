@@ -5,11 +5,11 @@
 // where only the junction seeds xbar move, the diagram is that of
 // Vbar u V1 u V2 in the parent box, and the penalty of junction seed i is
 //   p_i(x) = 1 + kappa ((|x - x_i^0| - r_i)_+ / h)^2     (1 inside its ball B_i),
-// p = 1 for V1. Its gradient (Appendix A, eqs. 27-29), for j in Vbar:
-//   df/dx_j = p_j (V_j + sum_k A_jk) - sum_k w_k B_jk + E_j grad p_j,
-// with V_j the volume term (*) of Proposition 1, A_jk / B_jk the facet
-// integrals of f_j / f_k (FacetTerm own / other), w_k = p_k for k in Vbar u V1
-// and 0 for V2 (whose energies are not summed).
+// p = 1 for V1. Its gradient, for j in Vbar,
+//   df/dx_j = p_j dE_j/dx_j + sum_{i in Vbar u V1, i != j} p_i dE_i/dx_j + E_j grad p_j,
+// takes the derivatives of the cubature energies (energy.hpp); the facet
+// integrals of Appendix A (eqs. 27-29) are the limit of their vertex terms.
+// V2 only shapes the diagram: its energies are not summed.
 #pragma once
 #include <vector>
 
