@@ -72,6 +72,35 @@ void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, 
   }
 }
 
+// Closed-form integrals over T = (v_0..v_3) for a uniform M, where every
+// component l_k(y) = (M (y - x_i))_k is affine: int_T l^n = |T| C_n h_n(z),
+// z_j = l(v_j), C_n = n! 3! / (n + 3)!, h_n the complete homogeneous symmetric
+// polynomial, and dh_n/dz_j = h_(n-1)(z, z_j) = sum_t z_j^t h_(n-1-t)(z).
+// Returns sum_f = E_T / |T| and dfdy[j] = dE_T/dv_j / |T| at fixed |T|; adds
+// int_T of the Hessian block of eq. (6) to *hessian if given.
+void uniform_tet(const Mat3& M, int p, const Vec3 w[4], double vol, double& sum_f, Vec3 dfdy[4], Mat3* hessian) {
+  const double cp = 6.0 / ((p + 1.0) * (p + 2.0) * (p + 3.0));
+  const double cp2 = 6.0 / ((p - 1.0) * p * (p + 1.0));
+  double h[33];  // h_0..h_p, p <= 32
+  sum_f = 0;
+  for (int j = 0; j < 4; ++j) dfdy[j].setZero();
+  for (int k = 0; k < 3; ++k) {
+    double z[4];
+    for (int j = 0; j < 4; ++j) z[j] = M.row(k).dot(w[j]);
+    h[0] = 1;
+    for (int n = 1; n <= p; ++n) h[n] = 0;
+    for (int j = 0; j < 4; ++j)
+      for (int n = 1; n <= p; ++n) h[n] += z[j] * h[n - 1];
+    sum_f += cp * h[p];
+    if (hessian) hessian->noalias() += (p * (p - 1) * cp2 * h[p - 2] * vol) * (M.row(k).transpose() * M.row(k));
+    for (int j = 0; j < 4; ++j) {
+      double dh = 0, zt = 1;
+      for (int t = 0; t < p; ++t, zt *= z[j]) dh += zt * h[p - 1 - t];
+      dfdy[j] += (cp * dh) * M.row(k).transpose();
+    }
+  }
+}
+
 }  // namespace
 
 LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivatives)
@@ -119,7 +148,22 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
         const double vol = tet_volume(c, a, b, d);
         double sum_f = 0;                                  // sum_q w_q f(y_q)
         Vec3 dfdy[4] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // sum_q w_q l_qj df/dy
-        for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
+        if (!varies) {  // exact moments instead of cubature points
+          const Vec3 w[4] = {c - xi, a - xi, b - xi, d - xi};
+          const Vec3 sum_w = w[0] + w[1] + w[2] + w[3];
+          uniform_tet(jet.value.M, p, w, vol, sum_f, dfdy, gradient ? &out.hessian : nullptr);
+          out.energy += vol * sum_f;
+          out.volume += vol;
+          out.mass += vol * jet.value.rho;
+          out.moment += (vol * jet.value.rho) * (xi + 0.25 * sum_w);
+          first_moment += (0.25 * vol) * sum_w;
+          Mat3 outer = sum_w * sum_w.transpose();
+          for (const Vec3& wj : w) outer.noalias() += wj * wj.transpose();
+          second_moment += (vol / 20) * outer;
+          if (gradient)
+            for (int j = 0; j < 4; ++j) out.gradient -= vol * dfdy[j];  // df/dx_i = -sum_j df/dv_j
+        }
+        for (std::size_t pt = 0; varies && pt < rule.weight.size(); ++pt) {
           const auto& l = rule.barycentric[pt];
           const Vec3 y = l[0] * c + l[1] * a + l[2] * b + l[3] * d;
           if (varies) {

@@ -237,3 +237,28 @@ TEST_CASE("the cubature energy does not depend on the order of the clips") {
     CHECK(energy == Approx(first).epsilon(1e-13));
   } while (std::next_permutation(order.begin(), order.end()));
 }
+
+TEST_CASE("for a uniform M the closed-form moments equal the cubature, for p = 2 to 8") {
+  const Domain torus = make_torus(1.0, 0.4, 500);
+  const Region region = Region::voi(torus);
+  Mat3 M;
+  M << 0.9, 0.2, -0.1, 0.0, 0.6, 0.3, 0.1, 0.0, 1.0;
+  const Field uniform = Field::uniform("uniform", M);
+  // The same matrix behind a callable: sampled at every cubature point.
+  const Field sampled("sampled", [](const Vec3&) { return 1.0; }, [M](const Vec3&, int) { return M; });
+  const std::vector<Vec3> seeds = sample_seeds(torus, uniform, 80, 43);
+  for (int p : {2, 4, 6, 8}) {
+    const Evaluation a = evaluate(region, LpEnergy(uniform, p), seeds);
+    const Evaluation b = evaluate(region, LpEnergy(sampled, p), seeds);
+    INFO("p = " << p);
+    CHECK(a.energy == Approx(b.energy).epsilon(1e-12));
+    double scale = 0;
+    for (const Vec3& g : b.gradient) scale = std::max(scale, g.norm());
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      CHECK((a.gradient[i] - b.gradient[i]).norm() <= 1e-10 * scale);
+      CHECK((a.cell[i].hessian - b.cell[i].hessian).norm() <= 1e-10 * b.cell[i].hessian.norm());
+      CHECK((a.cell[i].covariance - b.cell[i].covariance).norm() <= 1e-10 * b.cell[i].covariance.norm() + 1e-300);
+      CHECK(a.cell[i].volume == Approx(b.cell[i].volume).epsilon(1e-12));
+    }
+  }
+}
