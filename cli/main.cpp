@@ -31,6 +31,7 @@ struct RunArgs {
          gradient_tolerance = SolverOptions{}.gradient_tolerance,
          warm_start_tolerance = SolverOptions{}.warm_start_tolerance;
   bool quiet = false;
+  double time_limit = 0;
   int depth = 8, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
   double min_volume = 0.1;
@@ -92,6 +93,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.solver.energy_tolerance = a.energy_tolerance;
   opt.solver.gradient_tolerance = a.gradient_tolerance;
   opt.solver.warm_start_tolerance = a.warm_start_tolerance;
+  opt.time_limit = a.time_limit;
   opt.solver.descent = a.descent == "steepest" ? Descent::Steepest : Descent::LBFGS;
   if (!a.quiet)
     opt.solver.on_iteration = [](const IterationRecord& r) {
@@ -254,6 +256,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--tolerance", ra.tolerance, "... or when seeds move less than this times (V/N)^(1/3)")
       ->capture_default_str();
   run_cmd->add_option("--descent", ra.descent, "lbfgs | steepest")->capture_default_str();
+  run_cmd->add_option("--time-limit", ra.time_limit,
+                      "end the optimisation after this many seconds with the seeds reached (status time_limit; "
+                      "0: none)")
+      ->capture_default_str();
   run_cmd->add_option("--out", ra.out, "the mesh (VTU); empty to skip")->capture_default_str();
   run_cmd->add_option("--openfoam", ra.openfoam, "an OpenFOAM case directory (constant/polyMesh, system/)");
   run_cmd->add_flag("--openfoam-binary", ra.openfoam_binary, "write the OpenFOAM case in binary format");

@@ -100,6 +100,7 @@ void Options::validate() const {
   if (seeds < 1) throw InputError("the number of seeds must be at least 1 (got " + std::to_string(seeds) + ")");
   if (seeds > 50000000) throw InputError("the number of seeds " + std::to_string(seeds) + " exceeds 50,000,000");
   if (threads < 0) throw InputError("threads must be >= 0");
+  if (!(time_limit >= 0) || !std::isfinite(time_limit)) throw InputError("the time limit must be >= 0 seconds");
   for (const Vec3& s : initial_seeds)
     if (!s.allFinite()) throw InputError("initial seeds must be finite");
   try {
@@ -131,6 +132,10 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   const ThreadLimit limit(options.threads);
   const auto start = std::chrono::steady_clock::now();
   const Region region = Region::voi(domain);
+  Options timed = options;
+  if (options.time_limit > 0)
+    timed.solver.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(options.time_limit));
 
   Result out;
   SolveResult solved;
@@ -138,10 +143,10 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
     std::vector<Vec3> seeds = options.initial_seeds.empty()
                                   ? sample_seeds(domain, field, options.seeds, options.random_seed)
                                   : options.initial_seeds;
-    solved = optimise(std::move(seeds), region, field, options.solver);
+    solved = optimise(std::move(seeds), region, field, timed.solver);
     out.seeds = std::move(solved.seeds);
   } else {
-    out.seeds = hierarchical_seeds(domain, field, options, out.report);
+    out.seeds = hierarchical_seeds(domain, field, timed, out.report);
   }
   const Evaluation ev = evaluate(region, LpEnergy(field, options.solver.p, options.solver.cubature_margin), out.seeds);
   out.mesh = build_mesh(region, out.seeds, options.boundary);

@@ -14,6 +14,7 @@ const char* to_string(Termination t) {
     case Termination::MaxIterations: return "max_iterations";
     case Termination::LineSearchFailed: return "line_search_failed";
     case Termination::Stopped: return "stopped";
+    case Termination::TimeLimit: return "time_limit";
   }
   return "unknown";
 }
@@ -50,21 +51,26 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   options.validate();
   SolveResult result;
   const auto start = std::chrono::steady_clock::now();
+  bool timed_out = false;
   auto record = [&](IterationRecord r) {
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto now = std::chrono::steady_clock::now();
+    r.seconds = std::chrono::duration<double>(now - start).count();
     result.history.push_back(r);
+    if (options.deadline && now >= *options.deadline) return !(timed_out = true);
     return !options.on_iteration || options.on_iteration(r);
   };
   const double h = std::cbrt(region.volume() / std::max<std::size_t>(seeds.size(), 1));
   const double step_tol = options.tolerance * h;
 
   bool settled = false;  // a descent stage ended otherwise than converged
-  auto add = [&](const char* stage, int p, const StageResult& s) {
+  auto add = [&](const char* stage, int p, StageResult s) {
+    if (timed_out && s.status == Termination::Stopped) s.status = Termination::TimeLimit;
     result.iterations += s.iterations;
     result.evaluations += s.evaluations;
     result.stages.push_back({stage, p, s.status, s.criterion, s.iterations});
     const bool descent = std::string(stage) == "descent";
-    if (!settled && (descent || s.status == Termination::Stopped) && s.status != Termination::Converged) {
+    const bool stopped = s.status == Termination::Stopped || s.status == Termination::TimeLimit;
+    if (!settled && (descent || stopped) && s.status != Termination::Converged) {
       result.status = s.status;
       settled = true;
     }
@@ -72,7 +78,8 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   SolverOptions warm = options;
   warm.energy_tolerance = options.warm_start_tolerance;
   if (options.lloyd_iterations > 0) add("lloyd", 2, lloyd(seeds, region, field, warm, step_tol, record));
-  for (int p = options.progressive ? 2 : options.p; p <= options.p && result.status != Termination::Stopped; p += 2) {
+  auto halted = [&] { return result.status == Termination::Stopped || result.status == Termination::TimeLimit; };
+  for (int p = options.progressive ? 2 : options.p; p <= options.p && !halted(); p += 2) {
     const LpEnergy energy(field, p, options.cubature_margin);
     add("descent", p, descend(seeds, full_objective(region, energy), region.box, p, p < options.p ? warm : options,
                               step_tol, record));

@@ -36,8 +36,13 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
     const KdNode& nd = out.tree.node[n];
     if (nd.leaf()) {
       const auto start = std::chrono::steady_clock::now();
-      SolveResult r = optimise(sample_seeds(nd.box, field, nd.seeds, options.seed + n), Region::of_box(nd.box),
-                               field, leaf_solver);
+      std::vector<Vec3> start_seeds = sample_seeds(nd.box, field, nd.seeds, options.seed + n);
+      if (leaf_solver.deadline && start >= *leaf_solver.deadline) {  // out of time: the leaf keeps its samples
+        seeds[n] = std::move(start_seeds);
+        leaf_status[n] = Termination::TimeLimit;
+        return;
+      }
+      SolveResult r = optimise(std::move(start_seeds), Region::of_box(nd.box), field, leaf_solver);
       seeds[n] = std::move(r.seeds);
       leaf_iterations[n] = r.iterations;
       leaf_evaluations[n] = r.evaluations;

@@ -1,6 +1,7 @@
 #include "cvtmesh/merge/merge.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "cvtmesh/engine/descent.hpp"
@@ -46,8 +47,11 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   Balls balls;
   balls.centre = x;
   for (double r : junction.ball_radius) balls.radius.push_back(r * (1 - 1e-9));
-  const StageResult r = descend(x, restricted, parent, solver.p, local, solver.tolerance * h,
-                                [](const IterationRecord&) { return true; }, &balls);
+  const auto in_time = [&solver](const IterationRecord&) {
+    return !solver.deadline || std::chrono::steady_clock::now() < *solver.deadline;
+  };
+  StageResult r = descend(x, restricted, parent, solver.p, local, solver.tolerance * h, in_time, &balls);
+  if (r.status == Termination::Stopped) r.status = Termination::TimeLimit;
   if (first) report.energy_before = r.initial_energy;
   report.iterations += r.iterations;
   report.evaluations += r.evaluations;

@@ -154,3 +154,16 @@ TEST_CASE("at the defaults every descent stage converges before its cap") {
     }
   }
 }
+
+TEST_CASE("a deadline ends the solve with status time_limit and the seeds reached") {
+  const Domain cube = make_cube_grid(3);
+  const Field field = make_field("radial", cube);
+  SolverOptions opt;
+  opt.p = 4;
+  opt.deadline = std::chrono::steady_clock::now();  // already past: one iteration, then stop
+  const SolveResult r = optimise(sample_seeds(cube, field, 80, 47), Region::voi(cube), field, opt);
+  CHECK(r.status == Termination::TimeLimit);
+  CHECK(std::string(to_string(r.status)) == "time_limit");
+  CHECK(r.iterations == 1);
+  CHECK(r.seeds.size() == 80);
+}

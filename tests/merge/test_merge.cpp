@@ -224,3 +224,46 @@ TEST_CASE("no seed is lost on the flat box of Fig. 5: every seed keeps its cell"
   CHECK(r.report.cells == 1000);
   CHECK(r.report.valid);
 }
+
+TEST_CASE("hierarchical: leaves and merges stop by the convergence tests and are counted by status") {
+  const Domain box = load_domain("box");
+  const Field field = make_field("constant", box);
+  Options opt;
+  opt.method = "hierarchical";
+  opt.seeds = 400;
+  opt.leaf_seeds = 100;
+  opt.depth = 2;
+  opt.solver.p = 4;
+  const Result r = mesh(box, field, opt);
+  CHECK(r.report.valid);
+  int leaves = 0, merges = 0, converged = 0;
+  for (const auto& [status, n] : r.report.leaf_status) leaves += n, converged += status == "converged" ? n : 0;
+  for (const auto& [status, n] : r.report.merge_status) merges += n, converged += status == "converged" ? n : 0;
+  CHECK(leaves == r.report.leaves);
+  CHECK(merges == r.report.merges);
+  CHECK(r.report.status == (converged == leaves + merges ? "converged" : r.report.status));
+  // Leaves converge before their caps at the defaults.
+  CHECK(r.report.leaf_status.size() == 1);
+  CHECK(r.report.leaf_status[0].first == "converged");
+  const std::string json = report_json(r.report);
+  CHECK(json.find("\"leaf_status\"") != std::string::npos);
+  CHECK(json.find("\"merge_status\"") != std::string::npos);
+}
+
+TEST_CASE("a time limit ends either method with status time_limit and a valid mesh") {
+  const Domain box = load_domain("box");
+  const Field field = make_field("radial", box);
+  for (const char* method : {"exact", "hierarchical"}) {
+    Options opt;
+    opt.method = method;
+    opt.seeds = 400;
+    opt.leaf_seeds = 100;
+    opt.depth = 2;
+    opt.solver.p = 4;
+    opt.time_limit = 1e-6;
+    const Result r = mesh(box, field, opt);
+    INFO(method);
+    CHECK(r.report.status == "time_limit");
+    CHECK(r.report.valid);
+  }
+}

@@ -34,6 +34,9 @@ struct Options {
   std::uint64_t random_seed = 1;  ///< fixed default: the same input gives the same mesh
   std::vector<Vec3> initial_seeds;  ///< optional: used instead of sampling
   SolverOptions solver;           ///< p, iterations, tolerance, descent
+  /// Both methods: end the optimisation after this many seconds (0: no limit)
+  /// with the seeds reached (status time_limit); the mesh is built from them.
+  double time_limit = 0;
   // Hierarchical method only:
   int depth = 8;                  ///< kd-tree depth limit
   int leaf_seeds = 1000;          ///< about this many seeds per leaf

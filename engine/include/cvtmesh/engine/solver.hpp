@@ -2,7 +2,9 @@
 // preconditioned quasi-Newton descent (L-BFGS, or steepest descent) with
 // strong Wolfe steps, p raised progressively from 2 to the target (IV-C2).
 #pragma once
+#include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +14,7 @@
 namespace cvtmesh {
 
 enum class Descent { LBFGS, Steepest };
-enum class Termination { Converged, MaxIterations, LineSearchFailed, Stopped };
+enum class Termination { Converged, MaxIterations, LineSearchFailed, Stopped, TimeLimit };
 const char* to_string(Termination t);
 /// Which test ended a converged stage.
 enum class Criterion { None, Energy, Gradient, Displacement };
@@ -52,6 +54,9 @@ struct SolverOptions {
   /// Progress callback after every accepted iteration; returning false stops
   /// the solve there (status Stopped), with the seeds of that iteration.
   std::function<bool(const IterationRecord&)> on_iteration;
+  /// If set, the solve ends after the first iteration past it (status
+  /// TimeLimit), with the seeds of that iteration.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
   /// Throws std::invalid_argument naming the first invalid option.
   void validate() const;
 };
