@@ -67,31 +67,33 @@ TEST_CASE("junction seeds are those whose cells touch the cutting plane") {
   for (double r : j.ball_radius) CHECK(r >= 0);
 }
 
-TEST_CASE("the gradient of the restricted energy (eqs. 27-29) matches central differences") {
+TEST_CASE("the gradient of the restricted energy (eq. 9) matches central differences, linear and periodic fields") {
   const Box box;
   const auto seeds = random_seeds(150, 7);
   const Junction j = find_junction(box, seeds, 1, 0.5);
-  const Field field = linear_field();
-  for (int p : {2, 4}) {
-    const LpEnergy energy(field, p, p);
-    const double h = std::cbrt(1.0 / 150);
-    const RestrictedEnergy f(box, energy, seeds, j, 50.0, h);
-    std::vector<Vec3> x = f.initial();
-    // Push a few junction seeds out of their balls so that the penalties act.
-    for (std::size_t m = 0; m < x.size(); m += 4) x[m] += Vec3(0.3, -0.2, 0.25) * (j.ball_radius[m] + 0.05 * h);
-    const Evaluation ev = f(x);
-    double scale = 0;
-    for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
-    const double step = 1e-6;
-    for (std::size_t m = 0; m < x.size(); m += 3)
-      for (int c = 0; c < 3; ++c) {
-        std::vector<Vec3> xp = x, xm = x;
-        xp[m][c] += step;
-        xm[m][c] -= step;
-        const double fd = (f(xp).energy - f(xm).energy) / (2 * step);
-        INFO("p = " << p << ", junction seed " << m << ", coordinate " << c);
-        CHECK(std::abs(fd - ev.gradient[m][c]) <= 1e-5 * scale);
-      }
+  const Field linear = linear_field(), periodic = make_field("periodic", make_cube_grid(1));
+  for (const Field* field : {&linear, &periodic}) {
+    for (int p : {2, 4}) {
+      const LpEnergy energy(*field, p, field == &linear ? p : 1);
+      const double h = std::cbrt(1.0 / 150);
+      const RestrictedEnergy f(box, energy, seeds, j, 50.0, h);
+      std::vector<Vec3> x = f.initial();
+      // Push a few junction seeds out of their balls so that the penalties act.
+      for (std::size_t m = 0; m < x.size(); m += 4) x[m] += Vec3(0.3, -0.2, 0.25) * (j.ball_radius[m] + 0.05 * h);
+      const Evaluation ev = f(x);
+      double scale = 0;
+      for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
+      const double step = 1e-6;
+      for (std::size_t m = 0; m < x.size(); m += 3)
+        for (int c = 0; c < 3; ++c) {
+          std::vector<Vec3> xp = x, xm = x;
+          xp[m][c] += step;
+          xm[m][c] -= step;
+          const double fd = (f(xp).energy - f(xm).energy) / (2 * step);
+          INFO(field->name() << ", p = " << p << ", junction seed " << m << ", coordinate " << c);
+          CHECK(std::abs(fd - ev.gradient[m][c]) <= 1e-5 * scale);
+        }
+    }
   }
 }
 
