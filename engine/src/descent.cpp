@@ -305,7 +305,10 @@ StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& f
   StageResult result;
   result.status = Termination::MaxIterations;
   // eq. (10) with the identity frame: M = sqrt(rho) I at p = 2; only the moments are needed.
-  const Field density = Field::isotropic("density", [&field](const Vec3& y) { return field.density(y); });
+  // A uniform field has rho = 1: its cells' moments are then in closed form.
+  const Field density = field.varies()
+                            ? Field::isotropic("density", [&field](const Vec3& y) { return field.density(y); })
+                            : Field::uniform("density", Mat3::Identity());
   const LpEnergy dens(density, 2, options.cubature_margin, Derivatives::None);
   ConvergenceTest test{options, step_tolerance, 0.0, {}};  // no gradient test for Lloyd
   for (int it = 1; it <= options.lloyd_iterations; ++it) {

@@ -101,6 +101,99 @@ void uniform_tet(const Mat3& M, int p, const Vec3 w[4], double vol, double& sum_
   }
 }
 
+// A cell's running sums: its integrals and the moments about the seed.
+struct CellSums {
+  CellIntegrals out;
+  Vec3 first_moment = Vec3::Zero();   // int (y - x_i)
+  Mat3 second_moment = Mat3::Zero();  // int (y - x_i)(y - x_i)^T
+};
+
+// What one tetrahedron T = (t_0..t_3) gives the vertex terms: sum_f = E_T / |T|
+// and dfdy[j] = dE_T/dt_j / |T| at fixed |T| (sum_q w_q l_qj df/dy).
+struct TetTerms {
+  double sum_f = 0;
+  Vec3 dfdy[4] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+};
+
+// A uniform field: the exact moments of uniform_tet.
+void closed_form_tet(const FieldSample& field, int p, const Vec3& xi, const Vec3 t[4], double vol, bool gradient,
+                     CellSums& sums, TetTerms& terms) {
+  const Vec3 w[4] = {t[0] - xi, t[1] - xi, t[2] - xi, t[3] - xi};
+  const Vec3 sum_w = w[0] + w[1] + w[2] + w[3];
+  CellIntegrals& out = sums.out;
+  uniform_tet(field.M, p, w, vol, terms.sum_f, terms.dfdy, gradient ? &out.hessian : nullptr);
+  out.energy += vol * terms.sum_f;
+  out.volume += vol;
+  out.mass += vol * field.rho;
+  out.moment += (vol * field.rho) * (xi + 0.25 * sum_w);
+  sums.first_moment += (0.25 * vol) * sum_w;
+  Mat3 outer = sum_w * sum_w.transpose();
+  for (const Vec3& wj : w) outer.noalias() += wj * wj.transpose();
+  sums.second_moment += (vol / 20) * outer;
+  if (gradient)
+    for (int j = 0; j < 4; ++j) out.gradient -= vol * terms.dfdy[j];  // df/dx_i = -sum_j df/dt_j
+}
+
+// A varying field: the rule's points, with the field's derivative for df/dy.
+void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4], double vol,
+                  bool gradient, CellSums& sums, TetTerms& terms) {
+  CellIntegrals& out = sums.out;
+  FieldJet jet;
+  for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
+    const auto& l = rule.barycentric[pt];
+    const Vec3 y = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
+    if (gradient) jet = field.jet(y, p);
+    else jet.value = field.sample(y, p);
+    const Mat3& M = jet.value.M;
+    const double w = vol * rule.weight[pt];
+    const Vec3 dy = y - xi;
+    const Eigen::Array3d r = (M * dy).array();
+    const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
+    const Eigen::Array3d r1 = r2 * r;                 // r^(p-1)
+    const double f = (r1 * r).sum();
+    out.energy += w * f;
+    out.volume += w;
+    out.mass += w * jet.value.rho;
+    out.moment += (w * jet.value.rho) * y;
+    sums.first_moment += w * dy;
+    sums.second_moment.noalias() += (w * dy) * dy.transpose();
+    if (!gradient) continue;
+    const Vec3 u = M.transpose() * r1.matrix();
+    out.gradient -= (w * p) * u;  // df/dx_i
+    const Mat3 DM = (r2 * (w * p * (p - 1))).matrix().asDiagonal() * M;
+    out.hessian.noalias() += M.transpose() * DM;  // eq. (6)
+    Vec3 g = p * u;                                // df/dy
+    for (int m = 0; m < 3; ++m) g[m] += p * (jet.dM[m] * dy).dot(r1.matrix());
+    terms.sum_f += rule.weight[pt] * f;
+    for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule.weight[pt] * l[j]) * g;
+  }
+}
+
+// The foot a of x_i on a face's plane, and how dE/da reaches the seeds: on a
+// bisector a = (x_i + x_k) / 2 (da/dx_i = da/dx_k = I / 2); on a fixed plane
+// the projection of x_i (da/dx_i = I - n n^T / |n|^2).
+Vec3 foot(const ConvexCell& piece, int face, const std::vector<Vec3>& seeds, int i) {
+  const Plane& plane = piece.face_plane(face);
+  const PlaneTag tag = piece.face_tag(face);
+  const Vec3& xi = seeds[i];
+  if (tag.kind() == PlaneKind::Bisector) return 0.5 * (xi + seeds[tag.id()]);
+  return xi - (plane.eval(xi) / plane.n.squaredNorm()) * plane.n;
+}
+
+void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, const Neighbours& neighbours,
+                    Vec3& own, Vec3* cross) {
+  const Plane& plane = piece.face_plane(face);
+  const PlaneTag tag = piece.face_tag(face);
+  if (tag.kind() != PlaneKind::Bisector) {
+    own += dEda - (plane.n.dot(dEda) / plane.n.squaredNorm()) * plane.n;
+    return;
+  }
+  own += 0.5 * dEda;
+  const int k = static_cast<int>(tag.id());
+  const int* slot = std::lower_bound(neighbours.begin(i), neighbours.end(i), k);
+  if (cross && slot != neighbours.end(i) && *slot == k) cross[slot - neighbours.begin(i)] += 0.5 * dEda;
+}
+
 }  // namespace
 
 LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivatives)
@@ -110,118 +203,53 @@ LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivative
 
 CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
                                   const Neighbours& neighbours, Vec3* cross) const {
-  CellIntegrals out;
   const bool gradient = derivatives_ == Derivatives::Gradient;
   if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());
   const Vec3& xi = seeds[i];
-  const int p = p_;
-  const bool varies = field_.varies();
-  FieldJet jet;
-  if (!varies) jet = field_.jet(xi, p);
-  Vec3 first_moment = Vec3::Zero();
-  Mat3 second_moment = Mat3::Zero();  // int (y - xi)(y - xi)^T
+  const FieldSample uniform = field_.varies() ? FieldSample{} : field_.sample(xi, p_);
+  CellSums sums;
   thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
-  const SimplexRule& rule = volume_rule_;
   thread_local VertexFaces faces;
   for (const ConvexCell& piece : pieces) {
     if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
-    Vec3 apex_gradient = Vec3::Zero(), own_foot = Vec3::Zero();  // dE/dc; the feet's share of dE/dx_i
-    // Tets (c, a, b, d): c = x_i, a the foot of x_i on face f's plane, (b, d)
-    // each edge of f. Apex and foot move continuously with the seeds, so E^h
-    // changes continuously when the cell's combinatorics does (a fan from a
-    // vertex would jump to another one).
-    const Vec3& c = xi;
+    Vec3 own = Vec3::Zero();  // the apex's and the feet's share of dE_i/dx_i
+    // Tets (c, a, b, d): c = x_i, a the foot of x_i on a face's plane, (b, d)
+    // each edge of that face. Apex and feet move continuously with the seeds,
+    // so E^h changes continuously when the cell's combinatorics does (a fan
+    // from one of the cell's vertices would jump to another one).
     for (int face = 0; face < piece.face_count(); ++face) {
       const int* loop = piece.face_begin(face);
       const int n = piece.face_size(face);
-      const Plane& plane = piece.face_plane(face);
-      const PlaneTag tag = piece.face_tag(face);
-      const bool bisects = tag.kind() == PlaneKind::Bisector;
-      // On a bisector the foot is the midpoint (x_i + x_k) / 2; on a fixed plane the projection of x_i.
-      const Vec3 a = bisects ? Vec3(0.5 * (xi + seeds[tag.id()]))
-                             : Vec3(xi - (plane.eval(xi) / plane.n.squaredNorm()) * plane.n);
-      Vec3 foot_gradient = Vec3::Zero();  // dE/da
+      const Vec3 a = foot(piece, face, seeds, i);
+      Vec3 dEda = Vec3::Zero();
       for (int k = 0; k < n; ++k) {
         const int ib = loop[k], id = loop[(k + 1) % n];
-        const Vec3& b = piece.vertex(ib);
-        const Vec3& d = piece.vertex(id);
-        const double vol = tet_volume(c, a, b, d);
-        double sum_f = 0;                                  // sum_q w_q f(y_q)
-        Vec3 dfdy[4] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // sum_q w_q l_qj df/dy
-        if (!varies) {  // exact moments instead of cubature points
-          const Vec3 w[4] = {c - xi, a - xi, b - xi, d - xi};
-          const Vec3 sum_w = w[0] + w[1] + w[2] + w[3];
-          uniform_tet(jet.value.M, p, w, vol, sum_f, dfdy, gradient ? &out.hessian : nullptr);
-          out.energy += vol * sum_f;
-          out.volume += vol;
-          out.mass += vol * jet.value.rho;
-          out.moment += (vol * jet.value.rho) * (xi + 0.25 * sum_w);
-          first_moment += (0.25 * vol) * sum_w;
-          Mat3 outer = sum_w * sum_w.transpose();
-          for (const Vec3& wj : w) outer.noalias() += wj * wj.transpose();
-          second_moment += (vol / 20) * outer;
-          if (gradient)
-            for (int j = 0; j < 4; ++j) out.gradient -= vol * dfdy[j];  // df/dx_i = -sum_j df/dv_j
-        }
-        for (std::size_t pt = 0; varies && pt < rule.weight.size(); ++pt) {
-          const auto& l = rule.barycentric[pt];
-          const Vec3 y = l[0] * c + l[1] * a + l[2] * b + l[3] * d;
-          if (varies) {
-            if (gradient) jet = field_.jet(y, p);
-            else jet.value = field_.sample(y, p);
-          }
-          const Mat3& M = jet.value.M;
-          const double w = vol * rule.weight[pt];
-          const Vec3 dy = y - xi;
-          const Eigen::Array3d r = (M * dy).array();
-          const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
-          const Eigen::Array3d r1 = r2 * r;                 // r^(p-1)
-          const double f = (r1 * r).sum();
-          out.energy += w * f;
-          out.volume += w;
-          out.mass += w * jet.value.rho;
-          out.moment += (w * jet.value.rho) * y;
-          first_moment += w * dy;
-          second_moment.noalias() += (w * dy) * dy.transpose();
-          if (!gradient) continue;
-          const Vec3 u = M.transpose() * r1.matrix();
-          out.gradient -= (w * p) * u;  // df/dx_i
-          const Mat3 DM = (r2 * (w * p * (p - 1))).matrix().asDiagonal() * M;
-          out.hessian.noalias() += M.transpose() * DM;  // eq. (6)
-          Vec3 g = p * u;                                // df/dy
-          if (varies)
-            for (int m = 0; m < 3; ++m) g[m] += p * (jet.dM[m] * dy).dot(r1.matrix());
-          sum_f += rule.weight[pt] * f;
-          for (int j = 0; j < 4; ++j) dfdy[j] += (rule.weight[pt] * l[j]) * g;
-        }
+        const Vec3 t[4] = {xi, a, piece.vertex(ib), piece.vertex(id)};
+        const double vol = tet_volume(t[0], t[1], t[2], t[3]);
+        TetTerms terms;
+        if (field_.varies()) cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, sums, terms);
+        else closed_form_tet(uniform, p_, xi, t, vol, gradient, sums, terms);
         if (!gradient) continue;
-        // d|T|/dv for T = (c, a, b, d), |T| = (a - c) . ((b - c) x (d - c)) / 6.
-        const Vec3 ea = a - c, eb = b - c, ed = d - c;
+        // d|T|/dt_j for |T| = (t1 - t0) . ((t2 - t0) x (t3 - t0)) / 6.
+        const Vec3 ea = t[1] - t[0], eb = t[2] - t[0], ed = t[3] - t[0];
         const Vec3 va = eb.cross(ed) / 6, vb = ed.cross(ea) / 6, vd = ea.cross(eb) / 6;
-        apex_gradient += vol * dfdy[0] - sum_f * (va + vb + vd);
-        foot_gradient += vol * dfdy[1] + sum_f * va;
-        dEdv[ib] += vol * dfdy[2] + sum_f * vb;
-        dEdv[id] += vol * dfdy[3] + sum_f * vd;
+        own += vol * terms.dfdy[0] - terms.sum_f * (va + vb + vd);
+        dEda += vol * terms.dfdy[1] + terms.sum_f * va;
+        dEdv[ib] += vol * terms.dfdy[2] + terms.sum_f * vb;
+        dEdv[id] += vol * terms.dfdy[3] + terms.sum_f * vd;
       }
-      if (!gradient) continue;
-      if (bisects) {  // da/dx_i = da/dx_k = I / 2
-        own_foot += 0.5 * foot_gradient;
-        const int k = static_cast<int>(tag.id());
-        const int* slot = std::lower_bound(neighbours.begin(i), neighbours.end(i), k);
-        if (cross && slot != neighbours.end(i) && *slot == k) cross[slot - neighbours.begin(i)] += 0.5 * foot_gradient;
-      } else {  // da/dx_i = I - n n^T / |n|^2
-        own_foot += foot_gradient - (plane.n.dot(foot_gradient) / plane.n.squaredNorm()) * plane.n;
-      }
+      if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);
     }
     if (!gradient) continue;
     faces.build(piece);
-    add_vertex_terms(piece, faces, i, seeds, dEdv, neighbours, out.gradient, cross);
-    out.gradient += apex_gradient + own_foot;
+    add_vertex_terms(piece, faces, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
+    sums.out.gradient += own;
   }
+  CellIntegrals& out = sums.out;
   if (out.volume > 0) {
-    const Vec3 m = first_moment / out.volume;
+    const Vec3 m = sums.first_moment / out.volume;
     out.centroid = xi + m;
-    out.covariance = second_moment / out.volume - m * m.transpose();
+    out.covariance = sums.second_moment / out.volume - m * m.transpose();
   }
   return out;
 }
