@@ -40,6 +40,8 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   }
   SolverOptions local = solver;
   local.max_iterations = options.max_iterations;
+  // The energy test looks back over a window that a merge's few iterations can fill.
+  local.window = std::min(solver.window, std::max(1, options.max_iterations / 3));
   // The balls are enforced on every step (each seed's step is shortened to
   // stay inside its ball) rather than through the penalty alone: with balls of
   // a few hundredths of the spacing, penalised steps left them at once, the
