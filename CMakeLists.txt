@@ -21,6 +21,8 @@ add_compile_options(-Wall -Wextra)
 # Eigen before CGAL: CGAL's own FindEigen3 would hide the Eigen3::Eigen target.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+# zlib compresses binary VTU output and lets the readers inflate compressed VTU.
+find_package(ZLIB)
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -16,6 +16,7 @@ struct Args {
   std::string case_name;           ///< depths: a --case preset (default BD)
   std::vector<int> depths = {1, 4, 8};
   bool thread_scaling = true;
+  bool run = true;  ///< core, iso: also time the default run
   int match_iter = 100;       ///< depths: most iterations to continue the exact method at equal energy (0: skip)
   int hier_max_iter = -1;     ///< depths: the hierarchical method's --max-iter (-1: the default)
   int hier_lloyd_iter = -1;   ///< depths: its --lloyd-iter
@@ -35,6 +36,7 @@ inline double median(std::vector<double> v) {
 }
 
 nlohmann::json core(const Args& args);
+nlohmann::json iso(const Args& args);
 nlohmann::json flatbox(const Args& args);
 nlohmann::json depths(const Args& args);
 

@@ -42,23 +42,25 @@ nlohmann::json core(const Args& args) {
       });
     }));
   }
+  const double e = median(eval), d = median(delaunay), c = median(clipping);
+  nlohmann::json out = {
+      {"benchmark", "core"}, {"case", "test5-constant"}, {"seeds", n},         {"p", p},
+      {"threads", threads},  {"repeats", args.repeats},  {"eval_seconds", e}, {"evals_per_second", 1.0 / e},
+      {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}},
+      {"targets", {{"eval_seconds", 0.12}}}};
+  if (!args.run) return out;
   Options opt;
   opt.seeds = n;
   opt.threads = threads;
   opt.solver.p = p;
   Report report;
-  const double solve = seconds([&] { report = mesh(cube, field, opt).report; });
-
-  const double e = median(eval), d = median(delaunay), c = median(clipping);
-  return {{"benchmark", "core"},       {"case", "test5-constant"},
-          {"seeds", n},                {"p", p},
-          {"threads", threads},        {"repeats", args.repeats},
-          {"eval_seconds", e},         {"evals_per_second", 1.0 / e},
-          {"solve_seconds", solve},    {"solve_iterations", report.iterations},
-          {"solve_evaluations", report.evaluations}, {"solve_status", report.status},
-          {"energy", report.energy},   {"valid", report.valid},
-          {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}},
-          {"targets", {{"eval_seconds", 0.3}, {"solve_seconds", 60.0}}}};
+  out["solve_seconds"] = seconds([&] { report = mesh(cube, field, opt).report; });
+  out["solve_iterations"] = report.iterations;
+  out["solve_evaluations"] = report.evaluations;
+  out["solve_status"] = report.status;
+  out["energy"] = report.energy;
+  out["valid"] = report.valid;
+  return out;
 }
 
 }  // namespace cvtmesh::bench

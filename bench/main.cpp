@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   cvtmesh::bench::Args args;
   app.require_subcommand(1);
   CLI::App* core = app.add_subcommand("core", "exact method on test5-constant: evaluation and solve times");
+  CLI::App* iso = app.add_subcommand("iso", "exact method, isotropic p = 2 in the unit box: evaluation and default run");
+  for (CLI::App* sub : {core, iso}) sub->add_flag("!--no-run", args.run, "time evaluations only, not the default run");
   CLI::App* flat = app.add_subcommand("flatbox", "Fig. 5 / Tables I-II: one cut in a flat box, before/after/exact");
   CLI::App* depths = app.add_subcommand("depths", "exact vs hierarchical at depths 1/4/8 on a case, ratios in one run");
   depths->add_option("--case", args.case_name, "a cvtmesh --case preset (default BD)");
@@ -20,7 +22,7 @@ int main(int argc, char** argv) {
   depths->add_option("--hier-max-iter", args.hier_max_iter, "the hierarchical runs' --max-iter (default: cvtmesh's)");
   depths->add_option("--hier-lloyd-iter", args.hier_lloyd_iter, "the hierarchical runs' --lloyd-iter");
   depths->add_option("--hier-merge-iter", args.hier_merge_iter, "the hierarchical runs' --merge-iter");
-  for (CLI::App* sub : {core, flat, depths}) {
+  for (CLI::App* sub : {core, iso, flat, depths}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the benchmark's)");
     sub->add_option("--p", args.p, "the power p (default: the benchmark's)");
     sub->add_option("--threads", args.threads, "threads (default: the benchmark's)");
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   }
   try {
     const nlohmann::json out = *core ? cvtmesh::bench::core(args)
+                               : *iso  ? cvtmesh::bench::iso(args)
                                : *flat ? cvtmesh::bench::flatbox(args)
                                        : cvtmesh::bench::depths(args);
     std::cout << out.dump(2) << std::endl;

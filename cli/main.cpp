@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -21,6 +23,23 @@ namespace {
 
 using namespace cvtmesh;
 
+bool print_progress(const Progress& pr, bool terminal) {
+  char line[200] = "";
+  if (const IterationRecord* r = pr.iteration) {
+    std::snprintf(line, sizeof line, "%-7s p=%-2d iter %4d  energy %.10e  |grad| %.3e  %.2fs", r->stage.c_str(), r->p,
+                  r->iteration, r->energy, r->grad_norm, r->seconds);
+  } else if (const HierarchyProgress* h = pr.hierarchy) {
+    char left[32] = "";
+    if (pr.remaining_seconds >= 0) std::snprintf(left, sizeof left, ", about %.0fs left", pr.remaining_seconds);
+    std::snprintf(line, sizeof line, "leaves %d/%d  merges %d/%d  %s energy %.6e  %.1fs%s", h->leaves_done, h->leaves,
+                  h->merges_done, h->merges, h->finished, pr.energy, pr.seconds, left);
+  }
+  if (terminal) std::fprintf(stderr, "\r%s\x1b[K", line);
+  else std::fprintf(stderr, "%s\n", line);
+  std::fflush(stderr);
+  return true;
+}
+
 struct RunArgs {
   std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs";
   std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches;
@@ -31,6 +50,8 @@ struct RunArgs {
          gradient_tolerance = SolverOptions{}.gradient_tolerance,
          warm_start_tolerance = SolverOptions{}.warm_start_tolerance;
   bool quiet = false;
+  bool ascii = false;
+  bool memory_check = true;
   double time_limit = 0;
   int depth = 8, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
@@ -94,15 +115,14 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.solver.gradient_tolerance = a.gradient_tolerance;
   opt.solver.warm_start_tolerance = a.warm_start_tolerance;
   opt.time_limit = a.time_limit;
+  opt.check_memory = a.memory_check;
   opt.solver.descent = a.descent == "steepest" ? Descent::Steepest : Descent::LBFGS;
-  if (!a.quiet)
-    opt.solver.on_iteration = [](const IterationRecord& r) {
-      std::fprintf(stderr, "%-7s p=%-2d iter %4d  energy %.10e  |grad| %.3e  %.2fs\n", r.stage.c_str(), r.p,
-                   r.iteration, r.energy, r.grad_norm, r.seconds);
-      return true;
-    };
+  // One line rewritten in place on a terminal, plain lines otherwise.
+  const bool terminal = ::isatty(::fileno(stderr));
+  if (!a.quiet) opt.on_progress = [terminal](const Progress& pr) { return print_progress(pr, terminal); };
   const Result res = mesh(domain, field, opt);
-  if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data);
+  if (!a.quiet && terminal) std::fputc('\n', stderr);
+  if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data, a.ascii ? VtuEncoding::Ascii : VtuEncoding::Binary);
   if (!a.openfoam.empty()) write_openfoam(a.openfoam, res.mesh, a.openfoam_binary);
   if (!a.report.empty()) write_text(a.report, report_json(res.report));
   if (!a.seeds_out.empty()) write_points(a.seeds_out, res.seeds);
@@ -260,7 +280,10 @@ int main(int argc, char** argv) {
                       "end the optimisation after this many seconds with the seeds reached (status time_limit; "
                       "0: none)")
       ->capture_default_str();
-  run_cmd->add_option("--out", ra.out, "the mesh (VTU); empty to skip")->capture_default_str();
+  run_cmd->add_option("--out", ra.out, "the mesh (VTU, binary and zlib-compressed); empty to skip")->capture_default_str();
+  run_cmd->add_flag("--ascii", ra.ascii, "write the VTU's arrays as text instead of binary");
+  run_cmd->add_flag("!--no-memory-check", ra.memory_check,
+                    "run even if the estimated peak memory exceeds the memory available");
   run_cmd->add_option("--openfoam", ra.openfoam, "an OpenFOAM case directory (constant/polyMesh, system/)");
   run_cmd->add_flag("--openfoam-binary", ra.openfoam_binary, "write the OpenFOAM case in binary format");
   run_cmd->add_option("--report", ra.report, "a JSON report");

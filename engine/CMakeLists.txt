@@ -8,6 +8,7 @@ add_library(cvtmesh_engine
   src/gmsh_reader.cpp
   src/surface_io.cpp
   src/vtk_io.cpp
+  src/vtk_binary.cpp
   src/builtin_domains.cpp
   src/tetgen_adapter.cpp
   src/field.cpp
@@ -26,6 +27,13 @@ target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
 # CGAL only where the Delaunay triangulation is built.
 set_source_files_properties(src/delaunay.cpp PROPERTIES COMPILE_DEFINITIONS "CGAL_DISABLE_ROUNDING_MATH_CHECK")
 target_link_libraries(cvtmesh_engine PRIVATE CGAL::CGAL)
+if(ZLIB_FOUND)
+  set_property(SOURCE src/vtk_binary.cpp APPEND PROPERTY COMPILE_DEFINITIONS CVTMESH_WITH_ZLIB)
+  target_link_libraries(cvtmesh_engine PRIVATE ZLIB::ZLIB)
+endif()
+# CGAL's parallel Delaunay insertion (delaunay.cpp only).
+set_property(SOURCE src/delaunay.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB NOMINMAX)
+target_link_libraries(cvtmesh_engine PRIVATE TBB::tbbmalloc)
 # TetGen (AGPL-3) only behind the adapter.
 set_source_files_properties(src/tetgen_adapter.cpp PROPERTIES COMPILE_DEFINITIONS TETLIBRARY)
 target_link_libraries(cvtmesh_engine PRIVATE ${TETGEN_LIBRARY})

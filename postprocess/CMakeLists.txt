@@ -12,3 +12,7 @@ add_library(cvtmesh_postprocess
   src/openfoam_writer.cpp)
 target_include_directories(cvtmesh_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine PRIVATE CGAL::CGAL)
+if(ZLIB_FOUND)
+  target_compile_definitions(cvtmesh_postprocess PRIVATE CVTMESH_WITH_ZLIB)
+  target_link_libraries(cvtmesh_postprocess PRIVATE ZLIB::ZLIB)
+endif()

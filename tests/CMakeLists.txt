@@ -84,7 +84,8 @@ if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE)
   add_executable(test_readers_asan
     ${src}/engine/src/parallel.cpp ${src}/engine/src/convex_cell.cpp ${src}/engine/src/box_tree.cpp
     ${src}/engine/src/domain.cpp ${src}/engine/src/domain_io.cpp ${src}/engine/src/gmsh_reader.cpp
-    ${src}/engine/src/surface_io.cpp ${src}/engine/src/vtk_io.cpp ${src}/engine/src/builtin_domains.cpp
+    ${src}/engine/src/surface_io.cpp ${src}/engine/src/vtk_io.cpp ${src}/engine/src/vtk_binary.cpp
+    ${src}/engine/src/builtin_domains.cpp
     ${src}/engine/src/tetgen_adapter.cpp
     ${src}/postprocess/src/polymesh.cpp ${src}/postprocess/src/polymesh_io.cpp ${src}/postprocess/src/cell_geometry.cpp
     ${src}/postprocess/src/mesh_check.cpp ${src}/postprocess/src/openfoam_writer.cpp
@@ -98,5 +99,9 @@ if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE)
                          -fno-sanitize-recover=all)
   target_link_options(test_readers_asan PRIVATE -fsanitize=address,undefined)
   target_link_libraries(test_readers_asan PRIVATE Catch2::Catch2 Eigen3::Eigen TBB::tbb ${TETGEN_LIBRARY})
+  if(ZLIB_FOUND)
+    target_compile_definitions(test_readers_asan PRIVATE CVTMESH_WITH_ZLIB)
+    target_link_libraries(test_readers_asan PRIVATE ZLIB::ZLIB)
+  endif()
   catch_discover_tests(test_readers_asan TEST_PREFIX "asan: " PROPERTIES TIMEOUT 600)
 endif()

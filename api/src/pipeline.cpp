@@ -11,6 +11,7 @@
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/conformity.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
+#include "memory_budget.hpp"
 
 namespace cvtmesh {
 
@@ -47,6 +48,15 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   h.solver = options.solver;
   h.merge = options.merge;
   h.seed = options.random_seed;
+  if (options.on_progress)
+    h.on_progress = [&options](const HierarchyProgress& hp) {
+      Progress p;
+      p.seconds = hp.seconds;
+      p.remaining_seconds = hp.remaining_seconds;
+      p.energy = hp.energy;
+      p.hierarchy = &hp;
+      return options.on_progress(p);
+    };
   const HierarchyResult hr = optimise_hierarchy(box, falloff, total, h);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec3> kept = drop_low_volume_seeds(domain, box, hr.seeds, options.min_volume, report.removed_seeds);
@@ -128,11 +138,21 @@ Statistics Statistics::of(const std::vector<double>& v) {
 
 Result mesh(const Domain& domain, const Field& field, const Options& options) {
   options.validate();
+  check_memory(domain, options);
   validate_field(field, domain, options.solver.p);
   const ThreadLimit limit(options.threads);
   const auto start = std::chrono::steady_clock::now();
   const Region region = Region::voi(domain);
   Options timed = options;
+  if (options.on_progress && options.method == "exact")
+    timed.solver.on_iteration = [&options](const IterationRecord& r) {
+      if (options.solver.on_iteration && !options.solver.on_iteration(r)) return false;
+      Progress p;
+      p.seconds = r.seconds;
+      p.energy = r.energy;
+      p.iteration = &r;
+      return options.on_progress(p);
+    };
   if (options.time_limit > 0)
     timed.solver.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                         std::chrono::duration<double>(options.time_limit));
@@ -148,7 +168,9 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   } else {
     out.seeds = hierarchical_seeds(domain, field, timed, out.report);
   }
-  const Evaluation ev = evaluate(region, LpEnergy(field, options.solver.p, options.solver.cubature_margin), out.seeds);
+  const LpEnergy lp(field, options.solver.p, options.solver.cubature_margin, Derivatives::Gradient,
+                  Moments::Second);
+  const Evaluation ev = evaluate(region, lp, out.seeds);
   out.mesh = build_mesh(region, out.seeds, options.boundary);
   out.report.cleaning = clean_mesh(out.mesh, options.clean);
   const MeshCheck check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);

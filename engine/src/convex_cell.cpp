@@ -52,19 +52,38 @@ ConvexCell ConvexCell::tetrahedron(const std::array<Vec3, 4>& v,
 // no zero-length edge. The hole's rim is the set of output edges lying in the
 // plane whose reverse no output face uses; the new face walks them reversed.
 ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
+  // Scratch buffers reused from clip to clip (bound once: each thread_local
+  // access costs a lookup); the result is built in a scratch cell and swapped in.
+  struct Crossing {
+    int a, b, id;
+  };
+  struct Scratch {
+    std::vector<double> dist;
+    std::vector<int> side;  // -1 in, 0 on, +1 out
+    std::vector<int> new_index;
+    std::vector<char> on_plane;  // by new vertex id
+    std::vector<Crossing> crossing;
+    std::vector<std::pair<int, int>> rim;  // output edges in the plane
+    std::vector<int> next;
+    ConvexCell out;
+  };
+  thread_local Scratch scratch;
+  Scratch& sc = scratch;
   const int nv = vertex_count();
-  thread_local std::vector<double> dist;
-  thread_local std::vector<int> side;  // -1 in, 0 on, +1 out
-  thread_local std::vector<int> new_index;
-  dist.resize(nv);
-  side.resize(nv);
-  new_index.resize(nv);
+  sc.dist.resize(nv);
+  sc.side.resize(nv);
+  sc.new_index.resize(nv);
+  double* dist = sc.dist.data();
+  int* side = sc.side.data();
+  int* new_index = sc.new_index.data();
   double reach = 0;
-  for (const Vec3& v : vertex_) reach = std::max(reach, v.cwiseAbs().maxCoeff());
+  for (int v = 0; v < nv; ++v) {
+    dist[v] = plane.eval(vertex_[v]);
+    reach = std::max(reach, vertex_[v].cwiseAbs().maxCoeff());
+  }
   const double eps = tol::clip_rel * (plane.n.norm() * reach + std::abs(plane.d));
   int outside = 0, inside = 0;
   for (int v = 0; v < nv; ++v) {
-    dist[v] = plane.eval(vertex_[v]);
     side[v] = dist[v] > eps ? 1 : dist[v] < -eps ? -1 : 0;
     outside += side[v] > 0;
     inside += side[v] < 0;
@@ -75,15 +94,13 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
     return ClipResult::Vanished;
   }
 
-  // The result is built in a per-thread scratch cell and swapped in, so that
-  // buffers are reused from clip to clip instead of reallocated.
-  thread_local ConvexCell out;
+  ConvexCell& out = sc.out;
   out.vertex_.clear();
   out.loop_.clear();
   out.begin_.clear();
   out.face_plane_.clear();
   out.face_tag_.clear();
-  thread_local std::vector<char> on_plane;  // by new vertex id
+  std::vector<char>& on_plane = sc.on_plane;
   on_plane.clear();
   for (int v = 0; v < nv; ++v) {
     new_index[v] = side[v] > 0 ? -1 : static_cast<int>(out.vertex_.size());
@@ -92,10 +109,7 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
       on_plane.push_back(side[v] == 0);
     }
   }
-  struct Crossing {
-    int a, b, id;
-  };
-  thread_local std::vector<Crossing> crossing;
+  std::vector<Crossing>& crossing = sc.crossing;
   crossing.clear();
   auto crossing_vertex = [&](int a, int b) {
     const int lo = std::min(a, b), hi = std::max(a, b);
@@ -109,14 +123,15 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
     return id;
   };
 
-  thread_local std::vector<std::pair<int, int>> rim;  // output edges in the plane
+  std::vector<std::pair<int, int>>& rim = sc.rim;
   rim.clear();
   for (int f = 0; f < face_count(); ++f) {
     const int* loop = face_begin(f);
     const int n = face_size(f);
     const int start = static_cast<int>(out.loop_.size());
-    for (int k = 0; k < n; ++k) {
-      const int a = loop[k], b = loop[(k + 1) % n];
+    for (int k = 0, b = loop[0], a; k < n; ++k) {
+      a = b;
+      b = loop[k + 1 == n ? 0 : k + 1];
       if (side[a] <= 0) out.loop_.push_back(new_index[a]);
       if (side[a] * side[b] < 0) out.loop_.push_back(crossing_vertex(a, b));
     }
@@ -125,8 +140,9 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
       out.loop_.resize(start);
       continue;
     }
+    const int* kept_loop = out.loop_.data() + start;
     for (int k = 0; k < kept; ++k) {
-      const int u = out.loop_[start + k], w = out.loop_[start + (k + 1) % kept];
+      const int u = kept_loop[k], w = kept_loop[k + 1 == kept ? 0 : k + 1];
       if (on_plane[u] && on_plane[w]) rim.emplace_back(u, w);
     }
     out.begin_.push_back(start);
@@ -134,7 +150,7 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
     out.face_tag_.push_back(face_tag_[f]);
   }
   // next[w] = u for each unpaired rim edge u->w: the new face walks w->u.
-  thread_local std::vector<int> next;
+  std::vector<int>& next = sc.next;
   next.assign(out.vertex_.size(), -1);
   int first = -1, edges = 0;
   for (const auto& [u, w] : rim) {

@@ -117,7 +117,7 @@ struct TetTerms {
 
 // A uniform field: the exact moments of uniform_tet.
 void closed_form_tet(const FieldSample& field, int p, const Vec3& xi, const Vec3 t[4], double vol, bool gradient,
-                     CellSums& sums, TetTerms& terms) {
+                     bool second, CellSums& sums, TetTerms& terms) {
   const Vec3 w[4] = {t[0] - xi, t[1] - xi, t[2] - xi, t[3] - xi};
   const Vec3 sum_w = w[0] + w[1] + w[2] + w[3];
   CellIntegrals& out = sums.out;
@@ -127,16 +127,18 @@ void closed_form_tet(const FieldSample& field, int p, const Vec3& xi, const Vec3
   out.mass += vol * field.rho;
   out.moment += (vol * field.rho) * (xi + 0.25 * sum_w);
   sums.first_moment += (0.25 * vol) * sum_w;
-  Mat3 outer = sum_w * sum_w.transpose();
-  for (const Vec3& wj : w) outer.noalias() += wj * wj.transpose();
-  sums.second_moment += (vol / 20) * outer;
+  if (second) {
+    Mat3 outer = sum_w * sum_w.transpose();
+    for (const Vec3& wj : w) outer.noalias() += wj * wj.transpose();
+    sums.second_moment += (vol / 20) * outer;
+  }
   if (gradient)
     for (int j = 0; j < 4; ++j) out.gradient -= vol * terms.dfdy[j];  // df/dx_i = -sum_j df/dt_j
 }
 
 // A varying field: the rule's points, with the field's derivative for df/dy.
 void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4], double vol,
-                  bool gradient, CellSums& sums, TetTerms& terms) {
+                  bool gradient, bool second, CellSums& sums, TetTerms& terms) {
   CellIntegrals& out = sums.out;
   FieldJet jet;
   for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
@@ -156,7 +158,7 @@ void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3
     out.mass += w * jet.value.rho;
     out.moment += (w * jet.value.rho) * y;
     sums.first_moment += w * dy;
-    sums.second_moment.noalias() += (w * dy) * dy.transpose();
+    if (second) sums.second_moment.noalias() += (w * dy) * dy.transpose();
     if (!gradient) continue;
     const Vec3 u = M.transpose() * r1.matrix();
     out.gradient -= (w * p) * u;  // df/dx_i
@@ -194,51 +196,89 @@ void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, 
   if (cross && slot != neighbours.end(i) && *slot == k) cross[slot - neighbours.begin(i)] += 0.5 * dEda;
 }
 
+// The tetrahedra (x_i, v_0, v_k, v_(k+1)) of each face's fan from x_i. A
+// uniform field is integrated exactly, so any decomposition gives the same
+// E_i, continuous in the seeds; this one has the fewest tetrahedra.
+template <class Tet>
+void for_each_fan_tet(const ConvexCell& piece, const Vec3& xi, Tet&& tet) {
+  for (int face = 0; face < piece.face_count(); ++face) {
+    const int* loop = piece.face_begin(face);
+    for (int k = 1; k + 1 < piece.face_size(face); ++k) {
+      const int v[3] = {loop[0], loop[k], loop[k + 1]};
+      tet(v, Vec3(xi), piece.vertex(v[0]), piece.vertex(v[1]), piece.vertex(v[2]));
+    }
+  }
+}
+
+// d|T|/dt_j (j = 1..3) for |T| = (t1 - t0) . ((t2 - t0) x (t3 - t0)) / 6; d|T|/dt_0 is minus their sum.
+void volume_gradient(const Vec3 t[4], Vec3 dv[3]) {
+  const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0], e3 = t[3] - t[0];
+  dv[0] = e2.cross(e3) / 6, dv[1] = e3.cross(e1) / 6, dv[2] = e1.cross(e2) / 6;
+}
+
 }  // namespace
 
-LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivatives)
-    : field_(field), p_(p), derivatives_(derivatives), volume_rule_(grundmann_moeller(3, p + margin)) {
+LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivatives, Moments moments)
+    : field_(field),
+      p_(p),
+      derivatives_(derivatives),
+      moments_(moments),
+      volume_rule_(grundmann_moeller(3, p + margin)) {
   if (p < 2 || p % 2) throw std::invalid_argument("the power p must be even and >= 2");
 }
 
 CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
                                   const Neighbours& neighbours, Vec3* cross) const {
   const bool gradient = derivatives_ == Derivatives::Gradient;
+  const bool second = moments_ == Moments::Second;
   if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());
   const Vec3& xi = seeds[i];
-  const FieldSample uniform = field_.varies() ? FieldSample{} : field_.sample(xi, p_);
+  const bool uniform = !field_.varies();
+  const FieldSample at_seed = uniform ? field_.sample(xi, p_) : FieldSample{};
   CellSums sums;
   thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
   thread_local VertexFaces faces;
   for (const ConvexCell& piece : pieces) {
     if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
     Vec3 own = Vec3::Zero();  // the apex's and the feet's share of dE_i/dx_i
-    // Tets (c, a, b, d): c = x_i, a the foot of x_i on a face's plane, (b, d)
-    // each edge of that face. Apex and feet move continuously with the seeds,
-    // so E^h changes continuously when the cell's combinatorics does (a fan
-    // from one of the cell's vertices would jump to another one).
-    for (int face = 0; face < piece.face_count(); ++face) {
-      const int* loop = piece.face_begin(face);
-      const int n = piece.face_size(face);
-      const Vec3 a = foot(piece, face, seeds, i);
-      Vec3 dEda = Vec3::Zero();
-      for (int k = 0; k < n; ++k) {
-        const int ib = loop[k], id = loop[(k + 1) % n];
-        const Vec3 t[4] = {xi, a, piece.vertex(ib), piece.vertex(id)};
-        const double vol = tet_volume(t[0], t[1], t[2], t[3]);
+    if (uniform) {
+      for_each_fan_tet(piece, xi, [&](const int v[3], const Vec3& t0, const Vec3& t1, const Vec3& t2, const Vec3& t3) {
+        const Vec3 t[4] = {t0, t1, t2, t3};
+        const double vol = tet_volume(t0, t1, t2, t3);
         TetTerms terms;
-        if (field_.varies()) cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, sums, terms);
-        else closed_form_tet(uniform, p_, xi, t, vol, gradient, sums, terms);
-        if (!gradient) continue;
-        // d|T|/dt_j for |T| = (t1 - t0) . ((t2 - t0) x (t3 - t0)) / 6.
-        const Vec3 ea = t[1] - t[0], eb = t[2] - t[0], ed = t[3] - t[0];
-        const Vec3 va = eb.cross(ed) / 6, vb = ed.cross(ea) / 6, vd = ea.cross(eb) / 6;
-        own += vol * terms.dfdy[0] - terms.sum_f * (va + vb + vd);
-        dEda += vol * terms.dfdy[1] + terms.sum_f * va;
-        dEdv[ib] += vol * terms.dfdy[2] + terms.sum_f * vb;
-        dEdv[id] += vol * terms.dfdy[3] + terms.sum_f * vd;
+        closed_form_tet(at_seed, p_, xi, t, vol, gradient, second, sums, terms);
+        if (!gradient) return;
+        Vec3 dv[3];
+        volume_gradient(t, dv);
+        own += vol * terms.dfdy[0] - terms.sum_f * (dv[0] + dv[1] + dv[2]);
+        for (int j = 0; j < 3; ++j) dEdv[v[j]] += vol * terms.dfdy[j + 1] + terms.sum_f * dv[j];
+      });
+    } else {
+      // Tets (c, a, b, d): c = x_i, a the foot of x_i on a face's plane, (b, d)
+      // each edge of that face. Apex and feet move continuously with the seeds,
+      // so the cubature's E^h changes continuously when the cell's
+      // combinatorics does (a fan from one of the cell's vertices would jump).
+      for (int face = 0; face < piece.face_count(); ++face) {
+        const int* loop = piece.face_begin(face);
+        const int n = piece.face_size(face);
+        const Vec3 a = foot(piece, face, seeds, i);
+        Vec3 dEda = Vec3::Zero();
+        for (int k = 0; k < n; ++k) {
+          const int ib = loop[k], id = loop[k + 1 == n ? 0 : k + 1];
+          const Vec3 t[4] = {xi, a, piece.vertex(ib), piece.vertex(id)};
+          const double vol = tet_volume(t[0], t[1], t[2], t[3]);
+          TetTerms terms;
+          cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
+          if (!gradient) continue;
+          Vec3 dv[3];
+          volume_gradient(t, dv);
+          own += vol * terms.dfdy[0] - terms.sum_f * (dv[0] + dv[1] + dv[2]);
+          dEda += vol * terms.dfdy[1] + terms.sum_f * dv[0];
+          dEdv[ib] += vol * terms.dfdy[2] + terms.sum_f * dv[1];
+          dEdv[id] += vol * terms.dfdy[3] + terms.sum_f * dv[2];
+        }
+        if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);
       }
-      if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);
     }
     if (!gradient) continue;
     faces.build(piece);
@@ -249,7 +289,7 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
   if (out.volume > 0) {
     const Vec3 m = sums.first_moment / out.volume;
     out.centroid = xi + m;
-    out.covariance = sums.second_moment / out.volume - m * m.transpose();
+    if (second) out.covariance = sums.second_moment / out.volume - m * m.transpose();
   }
   return out;
 }

@@ -50,8 +50,29 @@ void Field::set_length_scale(double length) {
   length_scale_ = length;
 }
 
+void Field::reject(const Vec3& y, const std::string& what) const {
+  std::ostringstream at;
+  at.precision(17);
+  at << "(" << y.x() << ", " << y.y() << ", " << y.z() << ")";
+  throw InputError("field '" + name_ + "': " + what + " at " + at.str());
+}
+
 FieldSample Field::sample(const Vec3& y, int p) const {
   if (uniform_) return constant_;
+  const FieldSample s = evaluate(y, p);
+  if (!(s.rho > 0) || !std::isfinite(s.rho)) reject(y, "density " + std::to_string(s.rho) + " is not positive and finite");
+  if (!s.M.allFinite()) reject(y, "M is not finite");
+  return s;
+}
+
+double Field::density(const Vec3& y) const {
+  if (uniform_) return constant_.rho;
+  const double rho = rho_(y);
+  if (!(rho > 0) || !std::isfinite(rho)) reject(y, "density " + std::to_string(rho) + " is not positive and finite");
+  return rho;
+}
+
+FieldSample Field::evaluate(const Vec3& y, int p) const {
   FieldSample s;
   s.rho = rho_(y);
   if (matrix_) {
@@ -88,6 +109,7 @@ FieldJet Field::jet(const Vec3& y, int p) const {
         g[m] = (rho_(a) - rho_(b)) / (a[m] - b[m]);
       }
     }
+    if (!g.allFinite()) reject(y, "the density's gradient is not finite");
     for (int m = 0; m < 3; ++m) j.dM[m] = j.value.M * (g[m] / (p * j.value.rho));
     return j;
   }

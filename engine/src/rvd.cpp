@@ -40,11 +40,17 @@ ConvexCell RestrictedDiagram::voronoi_cell(int i, const ConvexCell& start) const
     for (std::size_t j = 0; j < seeds_.size(); ++j)
       if (static_cast<int>(j) != i && seeds_[j] == xi) return ConvexCell();
   }
-  for (const auto& [d2, k] : order) {
+  auto radius2 = [&] {
     double r2 = 0;
     for (int v = 0; v < cell.vertex_count(); ++v) r2 = std::max(r2, (cell.vertex(v) - xi).squaredNorm());
+    return r2;
+  };
+  double r2 = radius2();  // changes only when a clip cuts the cell
+  for (const auto& [d2, k] : order) {
     if (d2 > 4 * r2) break;
-    if (cell.clip(bisector(xi, seeds_[k]), PlaneTag::bisector(k)) == ClipResult::Vanished) break;
+    const ClipResult cut = cell.clip(bisector(xi, seeds_[k]), PlaneTag::bisector(k));
+    if (cut == ClipResult::Vanished) break;
+    if (cut == ClipResult::Clipped) r2 = radius2();
   }
   return cell;
 }

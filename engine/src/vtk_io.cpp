@@ -8,6 +8,7 @@
 
 #include "cvtmesh/engine/error.hpp"
 #include "text_tokens.hpp"
+#include "vtk_binary.hpp"
 
 namespace cvtmesh {
 
@@ -99,6 +100,14 @@ class Xml {
     throw InputError(path_ + ":" + std::to_string(line) + ": expected " + what);
   }
   std::size_t offset() const { return pos_; }
+  const std::string& text() const { return text_; }
+  /// The end of the element opened by `tag` (the offset of its closing tag).
+  std::size_t closing(const Tag& tag, const std::string& name) {
+    const std::size_t close = text_.find("</" + name + ">", tag.end);
+    if (close == std::string::npos) fail(tag.at, "</" + name + ">");
+    pos_ = close + name.size() + 3;
+    return close;
+  }
 
  private:
   std::string path_, text_;
@@ -114,6 +123,12 @@ std::vector<long> as_long(const std::vector<double>& v, const Xml& xml, std::siz
   return out;
 }
 
+// A DataArray whose values are in the appended data, decoded once that is found.
+struct AppendedArray {
+  std::string section, name, type, components;
+  std::size_t offset = 0, at = 0;
+};
+
 VtkGrid read_vtu(const std::string& path, std::string text) {
   Xml xml(path, std::move(text));
   VtkGrid g;
@@ -121,6 +136,32 @@ VtkGrid read_vtu(const std::string& path, std::string text) {
   std::string section;
   long np = -1, nc = -1;
   bool grid = false;
+  vtk::Encoding encoding;
+  auto store = [&](const std::string& sect, const std::string& name, const std::string& comps,
+                   std::vector<double> v, std::size_t at) {
+    if (sect == "Points") {
+      if (v.size() != 3 * static_cast<std::size_t>(np)) xml.fail(at, std::to_string(3 * np) + " point coordinates");
+      for (long i = 0; i < np; ++i) g.points.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    } else if (sect == "Cells") {
+      if (name == "connectivity") g.connectivity = as_long(v, xml, at, "connectivity");
+      else if (name == "offsets") g.offsets = as_long(v, xml, at, "offsets");
+      else if (name == "faces") g.faces = as_long(v, xml, at, "faces");
+      else if (name == "faceoffsets") g.face_offsets = as_long(v, xml, at, "faceoffsets");
+      else if (name == "types") {
+        for (long t : as_long(v, xml, at, "types")) g.types.push_back(static_cast<int>(t));
+      }
+    } else if (sect == "CellData") {
+      if ((comps.empty() || comps == "1") && v.size() == static_cast<std::size_t>(nc)) g.cell_data.emplace_back(name, std::move(v));
+    }
+  };
+  auto numbers = [&](const std::string& bytes, const std::string& type, std::size_t at) {
+    try {
+      return vtk::to_numbers(bytes, type, encoding);
+    } catch (const std::runtime_error& e) {
+      xml.fail(at, e.what());
+    }
+  };
+  std::vector<AppendedArray> appended;
   while (xml.next(tag)) {
     if (tag.closing) {
       if (tag.name == section) section.clear();
@@ -129,6 +170,15 @@ VtkGrid read_vtu(const std::string& path, std::string text) {
     if (tag.name == "VTKFile") {
       if (xml.attribute(tag, "type") != "UnstructuredGrid") xml.fail(tag.at, "VTKFile type=\"UnstructuredGrid\"");
       grid = true;
+      const std::string order = xml.attribute(tag, "byte_order"), header = xml.attribute(tag, "header_type"),
+                        compressor = xml.attribute(tag, "compressor");
+      if (order != "" && order != "LittleEndian" && order != "BigEndian") xml.fail(tag.at, "byte_order LittleEndian or BigEndian");
+      if (header != "" && header != "UInt32" && header != "UInt64") xml.fail(tag.at, "header_type UInt32 or UInt64");
+      if (compressor != "" && compressor != "vtkZLibDataCompressor")
+        xml.fail(tag.at, "no compressor or vtkZLibDataCompressor (found \"" + compressor + "\")");
+      encoding.big_endian = order == "BigEndian";
+      encoding.header64 = header == "UInt64";
+      encoding.compressed = !compressor.empty();
     } else if (tag.name == "Piece") {
       if (np >= 0) xml.fail(tag.at, "a single Piece");
       char* e = nullptr;
@@ -140,31 +190,54 @@ VtkGrid read_vtu(const std::string& path, std::string text) {
     } else if (tag.name == "Points" || tag.name == "Cells" || tag.name == "CellData" || tag.name == "PointData") {
       if (!tag.empty) section = tag.name;
     } else if (tag.name == "AppendedData") {
-      xml.fail(tag.at, "ASCII data arrays (appended data is not supported; save with ASCII encoding)");
-    } else if (tag.name == "DataArray") {
-      const std::string format = xml.attribute(tag, "format");
-      if (format != "ascii")
-        xml.fail(tag.at, "format=\"ascii\" (found \"" + format + "\"; save the file with ASCII encoding)");
-      const std::string name = xml.attribute(tag, "Name");
-      const std::size_t at = tag.at;
-      std::vector<double> v = xml.numbers(tag);
-      if (section == "Points") {
-        if (v.size() != 3 * static_cast<std::size_t>(np)) xml.fail(at, std::to_string(3 * np) + " point coordinates");
-        for (long i = 0; i < np; ++i) g.points.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-      } else if (section == "Cells") {
-        if (name == "connectivity") g.connectivity = as_long(v, xml, at, "connectivity");
-        else if (name == "offsets") g.offsets = as_long(v, xml, at, "offsets");
-        else if (name == "faces") g.faces = as_long(v, xml, at, "faces");
-        else if (name == "faceoffsets") g.face_offsets = as_long(v, xml, at, "faceoffsets");
-        else if (name == "types") {
-          for (long t : as_long(v, xml, at, "types")) g.types.push_back(static_cast<int>(t));
+      // Raw bytes follow '_': no more tags can be scanned.
+      const std::string enc = xml.attribute(tag, "encoding");
+      if (enc != "raw" && enc != "base64") xml.fail(tag.at, "AppendedData encoding raw or base64");
+      const std::string& t = xml.text();
+      const std::size_t underscore = t.find('_', tag.end);
+      if (underscore == std::string::npos) xml.fail(tag.at, "'_' opening the appended data");
+      const char* data = t.data() + underscore + 1;
+      const std::size_t size = t.size() - underscore - 1;
+      for (const AppendedArray& a : appended) {
+        if (a.offset >= size) xml.fail(a.at, "an offset inside the appended data");
+        try {
+          const std::string bytes = enc == "raw" ? vtk::decode_raw(data + a.offset, size - a.offset, encoding)
+                                                 : vtk::decode_base64(data + a.offset, size - a.offset, encoding);
+          store(a.section, a.name, a.components, numbers(bytes, a.type, a.at), a.at);
+        } catch (const std::runtime_error& e) {
+          xml.fail(a.at, e.what());
         }
-      } else if (section == "CellData") {
-        const std::string comps = xml.attribute(tag, "NumberOfComponents");
-        if ((comps.empty() || comps == "1") && v.size() == static_cast<std::size_t>(nc)) g.cell_data.emplace_back(name, std::move(v));
+      }
+      appended.clear();
+      break;
+    } else if (tag.name == "DataArray") {
+      const std::string format = xml.attribute(tag, "format"), name = xml.attribute(tag, "Name"),
+                        type = xml.attribute(tag, "type"), comps = xml.attribute(tag, "NumberOfComponents");
+      const std::size_t at = tag.at;
+      if (format == "ascii") {
+        store(section, name, comps, xml.numbers(tag), at);
+      } else if (format == "binary") {
+        const std::size_t close = xml.closing(tag, "DataArray");
+        try {
+          const std::string bytes = vtk::decode_base64(xml.text().data() + tag.end, close - tag.end, encoding);
+          store(section, name, comps, numbers(bytes, type, at), at);
+        } catch (const std::runtime_error& e) {
+          xml.fail(at, e.what());
+        }
+      } else if (format == "appended") {
+        const std::string off = xml.attribute(tag, "offset");
+        char* e = nullptr;
+        const unsigned long long offset = std::strtoull(off.c_str(), &e, 10);
+        if (off.empty() || *e || off[0] == '-') xml.fail(at, "an offset=\"...\" attribute");
+        if (section == "Points" || section == "Cells" || section == "CellData")
+          appended.push_back({section, name, type, comps, static_cast<std::size_t>(offset), at});
+        if (!tag.empty) xml.closing(tag, "DataArray");
+      } else {
+        xml.fail(at, "format=\"ascii\", \"binary\" or \"appended\" (found \"" + format + "\")");
       }
     }
   }
+  if (!appended.empty()) xml.fail(appended.front().at, "the <AppendedData> element its offset points into");
   if (!grid) throw InputError(path + ": not a VTK XML file (no <VTKFile type=\"UnstructuredGrid\">)");
   if (np < 0) throw InputError(path + ": no <Piece>");
   if (static_cast<long>(g.points.size()) != np) throw InputError(path + ": no Points data array");

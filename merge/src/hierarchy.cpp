@@ -1,7 +1,9 @@
 #include "cvtmesh/merge/hierarchy.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <functional>
+#include <mutex>
 
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/sampling.hpp"
@@ -28,8 +30,43 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
   std::vector<int> leaf_iterations(nodes, 0), leaf_evaluations(nodes, 0);
   std::vector<Termination> leaf_status(nodes, Termination::Converged);
   std::vector<MergeReport> merged(nodes);
+  // A stop asked by the progress callback reaches running solves through
+  // their iteration callback, and the tasks not started yet directly.
+  std::atomic<bool> stop{false};
   SolverOptions leaf_solver = options.solver;
-  leaf_solver.on_iteration = nullptr;
+  leaf_solver.on_iteration = [&stop](const IterationRecord&) { return !stop.load(); };
+  MergeOptions concatenate = options.merge;
+  concatenate.reoptimise = false;
+
+  HierarchyProgress progress;
+  double leaf_seeds_done = 0, merge_seeds_done = 0, leaf_seeds_left = 0, merge_seeds_left = 0;
+  double leaf_work = 0, merge_work = 0;  // task seconds spent on leaves and on merges
+  for (const KdNode& nd : out.tree.node) {
+    (nd.leaf() ? progress.leaves : progress.merges) += 1;
+    (nd.leaf() ? leaf_seeds_left : merge_seeds_left) += nd.seeds;
+  }
+  std::mutex progress_mutex;
+  const auto run_start = std::chrono::steady_clock::now();
+  auto report_progress = [&](bool leaf, int node_seeds, double task_seconds, double energy) {
+    if (!options.on_progress) return;
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    (leaf ? progress.leaves_done : progress.merges_done) += 1;
+    (leaf ? leaf_seeds_done : merge_seeds_done) += node_seeds;
+    (leaf ? leaf_seeds_left : merge_seeds_left) -= node_seeds;
+    (leaf ? leaf_work : merge_work) += task_seconds;
+    progress.finished = leaf ? "leaf" : "merge";
+    progress.energy = energy;
+    progress.seconds = since(run_start);
+    if (leaf_seeds_done > 0) {
+      const double leaf_pace = leaf_work / leaf_seeds_done;
+      const double merge_pace = merge_seeds_done > 0 ? merge_work / merge_seeds_done : 0.2 * leaf_pace;
+      const double work_left = leaf_pace * leaf_seeds_left + merge_pace * merge_seeds_left;
+      // Task seconds run concurrently: scale by how the wall time compares.
+      const double concurrency = std::max(1.0, (leaf_work + merge_work) / std::max(progress.seconds, 1e-9));
+      progress.remaining_seconds = work_left / concurrency;
+    }
+    if (!options.on_progress(progress)) stop = true;
+  };
 
   // Threshold recursion: both children as tasks, then the parent merges them.
   std::function<void(int)> solve = [&](int n) {
@@ -37,9 +74,10 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
     if (nd.leaf()) {
       const auto start = std::chrono::steady_clock::now();
       std::vector<Vec3> start_seeds = sample_seeds(nd.box, field, nd.seeds, options.seed + n);
-      if (leaf_solver.deadline && start >= *leaf_solver.deadline) {  // out of time: the leaf keeps its samples
+      const bool late = leaf_solver.deadline && start >= *leaf_solver.deadline;
+      if (late || stop) {  // the leaf keeps its samples
         seeds[n] = std::move(start_seeds);
-        leaf_status[n] = Termination::TimeLimit;
+        leaf_status[n] = late ? Termination::TimeLimit : Termination::Stopped;
         return;
       }
       SolveResult r = optimise(std::move(start_seeds), Region::of_box(nd.box), field, leaf_solver);
@@ -48,6 +86,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
       leaf_evaluations[n] = r.evaluations;
       leaf_status[n] = r.status;
       seconds[n] = since(start);
+      report_progress(true, nd.seeds, seconds[n], r.history.empty() ? 0.0 : r.history.back().energy);
       return;
     }
     parallel_invoke([&] { solve(nd.child[0]); }, [&] { solve(nd.child[1]); });
@@ -57,8 +96,13 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
       s.insert(s.end(), seeds[c].begin(), seeds[c].end());
       std::vector<Vec3>().swap(seeds[c]);
     }
-    merged[n] = merge_children(nd.box, nd.axis, nd.cut, field, s, options.solver, options.merge);
+    const bool stopped = stop;
+    SolverOptions merge_solver = options.solver;
+    merge_solver.on_iteration = leaf_solver.on_iteration;
+    merged[n] = merge_children(nd.box, nd.axis, nd.cut, field, s, merge_solver, stopped ? concatenate : options.merge);
+    if (stopped) merged[n].status = Termination::Stopped;
     seconds[n] = since(start);
+    report_progress(false, nd.seeds, seconds[n], merged[n].energy_after);
   };
   t0 = std::chrono::steady_clock::now();
   solve(0);

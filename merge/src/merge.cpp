@@ -49,11 +49,13 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
   Balls balls;
   balls.centre = x;
   for (double r : junction.ball_radius) balls.radius.push_back(r * (1 - 1e-9));
-  const auto in_time = [&solver](const IterationRecord&) {
-    return !solver.deadline || std::chrono::steady_clock::now() < *solver.deadline;
+  bool late = false;
+  const auto go_on = [&](const IterationRecord& rec) {
+    late = solver.deadline && std::chrono::steady_clock::now() >= *solver.deadline;
+    return !late && (!solver.on_iteration || solver.on_iteration(rec));
   };
-  StageResult r = descend(x, restricted, parent, solver.p, local, solver.tolerance * h, in_time, &balls);
-  if (r.status == Termination::Stopped) r.status = Termination::TimeLimit;
+  StageResult r = descend(x, restricted, parent, solver.p, local, solver.tolerance * h, go_on, &balls);
+  if (r.status == Termination::Stopped && late) r.status = Termination::TimeLimit;
   if (first) report.energy_before = r.initial_energy;
   report.iterations += r.iterations;
   report.evaluations += r.evaluations;

@@ -1,5 +1,7 @@
 // Regression tests of the whole exact pipeline on the box and the torus.
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
 #include <iomanip>
 
 #include "cvtmesh/cvtmesh.hpp"
@@ -101,4 +103,39 @@ TEST_CASE("invalid options and fields are rejected at the API boundary") {
   const Field singular("singular", [](const Vec3&) { return 1.0; },
                        [](const Vec3&, int) -> Mat3 { return Mat3::Zero(); });
   CHECK_THROWS_WITH(mesh(box, singular, opt), Catch::Matchers::Contains("singular"));
+}
+
+TEST_CASE("a field that fails only between the VOI's vertices is caught where the solver samples it") {
+  // A small ball, away from every vertex and tetrahedron centroid that the
+  // up-front check visits, where the field is NaN, infinite or zero.
+  const Domain cube = make_cube_grid(2);
+  const Vec3 c(0.41, 0.37, 0.43);
+  auto bad_in_ball = [c](double value) {
+    return [c, value](const Vec3& y) { return (y - c).norm() < 0.08 ? value : 1.0; };
+  };
+  for (const double value : {double(NAN), double(INFINITY), 0.0, -1.0}) {
+    for (const char* method : {"exact", "hierarchical"}) {
+      INFO(method << ", density " << value);
+      Options opt;
+      opt.method = method;
+      opt.seeds = 300;
+      opt.leaf_seeds = 100;
+      opt.depth = 2;
+      opt.solver.p = 4;
+      const Field f("holed", bad_in_ball(value), [](const Vec3&) -> Mat3 { return Mat3::Identity(); },
+                    [](const Vec3&) -> Vec3 { return Vec3(1, 2, 3); });
+      try {
+        mesh(cube, f, opt);
+        FAIL("no error");
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        CHECK(what.find("field 'holed': density") != std::string::npos);
+        CHECK(what.find("not positive and finite at (") != std::string::npos);
+        // The point named lies in the ball.
+        Vec3 y;
+        REQUIRE(std::sscanf(what.c_str() + what.find(" at (") + 5, "%lf, %lf, %lf", &y.x(), &y.y(), &y.z()) == 3);
+        CHECK((y - c).norm() < 0.08);
+      }
+    }
+  }
 }

@@ -122,14 +122,17 @@ TEST_CASE("--help documents every option") {
     CHECK(o.out.find(opt) != std::string::npos);
 }
 
-TEST_CASE("check accepts the meshes run writes (VTU, ASCII and binary OpenFOAM) and exits 0") {
+TEST_CASE("check accepts the meshes run writes (binary and ASCII VTU, ASCII and binary OpenFOAM) and exits 0") {
   const std::string tag = std::to_string(::getpid());
   const std::string mesh = "/tmp/cvtmesh_cli_check" + tag + ".vtu", foam = "/tmp/cvtmesh_cli_check_foam" + tag,
-                    bin = "/tmp/cvtmesh_cli_check_bin" + tag, report = "/tmp/cvtmesh_cli_check" + tag + ".json";
+                    bin = "/tmp/cvtmesh_cli_check_bin" + tag, report = "/tmp/cvtmesh_cli_check" + tag + ".json",
+                    ascii = "/tmp/cvtmesh_cli_check_ascii" + tag + ".vtu";
   const std::string common = "run --quiet --domain torus --seeds 200 --max-iter 5 ";
   REQUIRE(run(common + "--out " + mesh + " --openfoam " + foam).code == 0);
-  REQUIRE(run(common + "--out \"\" --openfoam " + bin + " --openfoam-binary").code == 0);
-  for (const std::string& path : {mesh, foam, bin + "/constant/polyMesh"}) {
+  REQUIRE(run(common + "--out " + ascii + " --ascii --openfoam " + bin + " --openfoam-binary").code == 0);
+  CHECK(slurp(mesh).find("<AppendedData encoding=\"raw\">") != std::string::npos);
+  CHECK(slurp(ascii).find("format=\"ascii\"") != std::string::npos);
+  for (const std::string& path : {mesh, ascii, foam, bin + "/constant/polyMesh"}) {
     const Outcome o = run("check " + path + " --volume 3.0689409793422278 --report " + report);
     INFO(path << "\n" << o.out << o.err);
     CHECK(o.code == 0);
@@ -181,4 +184,19 @@ TEST_CASE("check finds non-conforming, wrongly oriented and open meshes and exit
   CHECK(bad.code == 2);
   CHECK(bad.err.find("bad.vtu:2: expected NumberOfPoints") != std::string::npos);
   CHECK(run("check /nonexistent.vtu").code == 2);
+}
+
+TEST_CASE("a run that cannot fit in memory is refused up front with its estimate") {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  long long kb = 0;
+  while (meminfo >> key && key != "MemAvailable:") meminfo.ignore(1 << 10, '\n');
+  meminfo >> kb;
+  // 50,000,000 seeds need about 190 GiB: refused on any machine with less.
+  if (kb <= 0 || kb > 150LL * 1024 * 1024) {
+    WARN("MemAvailable unknown or above 150 GiB: the refusal is not exercised here");
+    return;
+  }
+  check_rejected("--seeds 50000000", "needs about");
+  check_rejected("--seeds 50000000 --method hierarchical", "are available; use fewer seeds");
 }

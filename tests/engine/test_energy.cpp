@@ -248,8 +248,8 @@ TEST_CASE("for a uniform M the closed-form moments equal the cubature, for p = 2
   const Field sampled("sampled", [](const Vec3&) { return 1.0; }, [M](const Vec3&, int) { return M; });
   const std::vector<Vec3> seeds = sample_seeds(torus, uniform, 80, 43);
   for (int p : {2, 4, 6, 8}) {
-    const Evaluation a = evaluate(region, LpEnergy(uniform, p), seeds);
-    const Evaluation b = evaluate(region, LpEnergy(sampled, p), seeds);
+    const Evaluation a = evaluate(region, LpEnergy(uniform, p, 1, Derivatives::Gradient, Moments::Second), seeds);
+    const Evaluation b = evaluate(region, LpEnergy(sampled, p, 1, Derivatives::Gradient, Moments::Second), seeds);
     INFO("p = " << p);
     CHECK(a.energy == Approx(b.energy).epsilon(1e-12));
     double scale = 0;

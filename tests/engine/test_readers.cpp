@@ -3,6 +3,8 @@
 // files for every format.
 #include <catch2/catch.hpp>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/error.hpp"
@@ -60,20 +62,73 @@ std::vector<std::array<Vec3, 3>> cube_triangles() {
 
 }  // namespace
 
-TEST_CASE("VTK tetrahedral meshes written by gmsh and by VTK (.vtk 2.0 and 5.1, ASCII .vtu) are read") {
+TEST_CASE("VTK tetrahedral meshes written by gmsh and by VTK (.vtk 2.0 and 5.1, ASCII and binary .vtu) are read") {
   const std::string geo = write_file("readers_box.geo", kBoxGeo);
   const std::string vtk2 = "/tmp/cvtmesh_test_readers_box.vtk";
   REQUIRE(std::system(("gmsh -3 " + geo + " -format vtk -o " + vtk2 + " > /dev/null 2>&1").c_str()) == 0);
-  const std::string vtu = "/tmp/cvtmesh_test_readers_box.vtu", vtk51 = "/tmp/cvtmesh_test_readers_box51.vtk";
+  const std::string vtu = "/tmp/cvtmesh_test_readers_box.vtu", vtk51 = "/tmp/cvtmesh_test_readers_box51.vtk",
+                    prefix = "/tmp/cvtmesh_test_readers_box";
   REQUIRE(std::system(("/usr/bin/python3 " CVTMESH_TEST_SCRIPTS "/make_vtk_inputs.py " + vtk2 + " " + vtu + " " +
-                       vtk51).c_str()) == 0);
-  for (const std::string& path : {vtk2, vtu, vtk51}) {
+                       vtk51 + " " + prefix).c_str()) == 0);
+  std::vector<std::string> paths = {vtk2, vtu, vtk51};
+  for (const char* v : {"appended-raw-zlib", "appended-raw", "appended-base64-zlib", "appended-base64",
+                        "inline-base64-zlib", "inline-base64", "inline-base64-uint32"})
+    paths.push_back(prefix + "-" + v + ".vtu");
+  const Domain ascii = load_domain(vtu);
+  for (const std::string& path : paths) {
     INFO(path);
     const Domain d = load_domain(path);
     CHECK(d.volume() == Approx(2.0).epsilon(1e-6));
     CHECK(d.is_convex());
-    if (path != vtk2)
+    if (path != vtk2) {
       for (int r : d.tet_region()) CHECK(r == 5);
+      REQUIRE(d.points().size() == ascii.points().size());
+      for (std::size_t k = 0; k < d.points().size(); ++k) CHECK((d.points()[k] - ascii.points()[k]).norm() < 1e-6);
+      CHECK(d.tets() == ascii.tets());
+    }
+  }
+}
+
+TEST_CASE("corrupt binary VTU files are rejected, never read out of bounds") {
+  const std::string geo = write_file("readers_corrupt.geo", kBoxGeo);
+  const std::string vtk2 = "/tmp/cvtmesh_test_corrupt.vtk", prefix = "/tmp/cvtmesh_test_corrupt";
+  REQUIRE(std::system(("gmsh -3 " + geo + " -format vtk -o " + vtk2 + " > /dev/null 2>&1").c_str()) == 0);
+  REQUIRE(std::system(("/usr/bin/python3 " CVTMESH_TEST_SCRIPTS "/make_vtk_inputs.py " + vtk2 + " " + prefix +
+                       ".vtu " + prefix + "51.vtk " + prefix).c_str()) == 0);
+  for (const char* variant : {"appended-raw-zlib", "appended-raw", "appended-base64-zlib", "inline-base64-zlib",
+                              "inline-base64"}) {
+    std::ifstream in(prefix + "-" + variant + ".vtu", std::ios::binary);
+    const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const bool appended = good.find("<AppendedData") != std::string::npos;
+    const std::size_t data = appended ? good.find('_', good.find("<AppendedData")) + 1
+                                      : good.find('>', good.find("format=\"binary\"")) + 1;
+    auto rejected = [&](const std::string& text, const std::string& why) {
+      const std::string path = write_file("corrupt.vtu", text);
+      INFO(variant << ": " << why);
+      CHECK_THROWS_AS(read_vtk_grid(path), InputError);
+    };
+    rejected(good.substr(0, data + 40), "cut short");
+    std::string big = good;
+    for (int k = 0; k < 8; ++k) big[data + k] = appended && good.find("encoding=\"raw\"") != std::string::npos ? '\xff' : '/';
+    rejected(big, "a first header word larger than the file");
+    std::string garbled = good;
+    for (std::size_t k = data + 48; k < std::min(garbled.size(), data + 400); ++k) garbled[k] = 'x';
+    if (good.find("vtkZLibDataCompressor") != std::string::npos) {
+      rejected(garbled, "garbled compressed bytes");
+    } else {
+      // Uncompressed bytes carry no check: garbled coordinates are just other
+      // numbers. They must still be read within bounds, or rejected.
+      try {
+        read_vtk_grid(write_file("garbled.vtu", garbled));
+      } catch (const InputError&) {
+      }
+    }
+    if (appended) {
+      std::string offset = good;
+      const std::size_t at = offset.find("offset=\"") + 8;
+      offset.replace(at, 1, "99999999");
+      rejected(offset, "an offset past the data");
+    }
   }
 }
 
@@ -135,7 +190,7 @@ TEST_CASE("malformed surfaces and VTK files name the line") {
       load_domain(write_file("bad9.vtu", "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n"
                                          "<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n"
                                          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">\n")),
-      Contains("bad9.vtu:6: expected format=\"ascii\""));
+      Contains("bad9.vtu:6: expected </DataArray>"));
   CHECK_THROWS_WITH(
       load_domain(write_file("bad10.vtu", "<VTKFile type=\"UnstructuredGrid\">\n<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\">"
                                           "\n<Points>\n<DataArray format=\"ascii\">\n0 0 x\n</DataArray>\n")),

@@ -269,3 +269,62 @@ TEST_CASE("a time limit ends either method with status time_limit and a valid me
     CHECK(r.report.valid);
   }
 }
+
+TEST_CASE("both methods report progress, and stop when the callback says so") {
+  const Domain box = load_domain("box");
+  const Field field = make_field("radial", box);
+  Options opt;
+  opt.seeds = 600;
+  opt.leaf_seeds = 100;
+  opt.depth = 3;
+  opt.solver.p = 4;
+  SECTION("hierarchical: every leaf and merge, in order, with an estimate of the time left") {
+    opt.method = "hierarchical";
+    std::vector<HierarchyProgress> seen;
+    std::vector<double> remaining;
+    opt.on_progress = [&](const Progress& p) {
+      REQUIRE(p.hierarchy);
+      CHECK(p.iteration == nullptr);
+      seen.push_back(*p.hierarchy);
+      remaining.push_back(p.remaining_seconds);
+      return true;
+    };
+    const Result r = mesh(box, field, opt);
+    REQUIRE(r.report.leaves >= 4);
+    REQUIRE(seen.size() == static_cast<std::size_t>(r.report.leaves + r.report.merges));
+    CHECK(seen.back().leaves_done == r.report.leaves);
+    CHECK(seen.back().merges_done == r.report.merges);
+    CHECK(std::string(seen.back().finished) == "merge");  // the root's merge ends last
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+      CHECK(seen[k].leaves == r.report.leaves);
+      CHECK(seen[k].merges == r.report.merges);
+      CHECK(seen[k].leaves_done + seen[k].merges_done == static_cast<int>(k) + 1);
+      CHECK(remaining[k] >= 0);  // a leaf has ended before any report
+      if (k) CHECK(seen[k].seconds >= seen[k - 1].seconds);
+    }
+    CHECK(remaining.back() == Approx(0).margin(1e-9));
+    CHECK(r.report.status == "converged");
+  }
+  SECTION("hierarchical: stopped after the first leaf") {
+    opt.method = "hierarchical";
+    int calls = 0;
+    opt.on_progress = [&](const Progress&) { return ++calls < 1; };
+    const Result r = mesh(box, field, opt);
+    CHECK(r.report.status == "stopped");
+    CHECK(r.report.valid);
+    CHECK(calls < r.report.leaves + r.report.merges);
+  }
+  SECTION("exact: every accepted iteration; stopped at the fifth") {
+    int calls = 0;
+    opt.on_progress = [&](const Progress& p) {
+      REQUIRE(p.iteration);
+      CHECK(p.hierarchy == nullptr);
+      CHECK(p.energy == p.iteration->energy);
+      return ++calls < 5;
+    };
+    const Result r = mesh(box, field, opt);
+    CHECK(calls == 5);
+    CHECK(r.report.status == "stopped");
+    CHECK(r.report.valid);
+  }
+}

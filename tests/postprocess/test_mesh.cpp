@@ -10,6 +10,8 @@
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
 #include "cvtmesh/postprocess/openfoam_writer.hpp"
+#include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/engine/vtk_io.hpp"
 #include "cvtmesh/postprocess/vtu_writer.hpp"
 
 using namespace cvtmesh;
@@ -84,6 +86,36 @@ TEST_CASE("the VTU writer writes whole files with one value per cell") {
   CHECK_THROWS(write_vtu(path, mesh, {{"bad", {1.0}}}));
   CHECK_THROWS(write_vtu("/nonexistent-dir/x.vtu", mesh, {}));
 }
+
+TEST_CASE("binary and ASCII VTU files read back to the same grid, binary bit for bit") {
+  const Domain cube = make_cube_grid(2);
+  const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 200, 61));
+  std::vector<double> ids(mesh.cell_seed.begin(), mesh.cell_seed.end()), third(ids.size());
+  for (std::size_t c = 0; c < third.size(); ++c) third[c] = (c + 1) / 3.0;
+  const std::string bin = "/tmp/cvtmesh_test_binary.vtu", txt = "/tmp/cvtmesh_test_ascii.vtu";
+  write_vtu(bin, mesh, {{"seed_id", ids}, {"third", third}});
+  write_vtu(txt, mesh, {{"seed_id", ids}, {"third", third}}, VtuEncoding::Ascii);
+  const VtkGrid a = read_vtk_grid(bin), b = read_vtk_grid(txt);
+  REQUIRE(a.points.size() == mesh.points.size());
+  for (std::size_t k = 0; k < a.points.size(); ++k) {
+    CHECK(a.points[k] == mesh.points[k]);
+    CHECK(b.points[k] == mesh.points[k]);  // 17 digits round-trip doubles
+  }
+  CHECK(a.connectivity == b.connectivity);
+  CHECK(a.offsets == b.offsets);
+  CHECK(a.faces == b.faces);
+  CHECK(a.face_offsets == b.face_offsets);
+  CHECK(a.types == b.types);
+  CHECK(static_cast<int>(a.types.size()) == mesh.cell_count());
+  CHECK(a.cell_array({"third"}) == third);
+  CHECK(a.cell_array({"third"}) == b.cell_array({"third"}));
+  CHECK(a.cell_array({"seed_id"}) == ids);
+  std::ifstream in(bin, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(bytes.find(vtu_compression_available() ? "compressor=\"vtkZLibDataCompressor\"" : "header_type") !=
+        std::string::npos);
+}
+
 
 namespace {
 std::vector<long> read_labels(const std::string& path) {

@@ -8,6 +8,7 @@
 //   cvtmesh::write_vtu("out.vtu", r.mesh, r.cell_data);
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/solver.hpp"
+#include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/clean_mesh.hpp"
@@ -24,6 +26,15 @@
 #include "cvtmesh/postprocess/vtu_writer.hpp"
 
 namespace cvtmesh {
+
+/// What a long run reports as it goes (Options::on_progress).
+struct Progress {
+  double seconds = 0;             ///< since the optimisation started
+  double remaining_seconds = -1;  ///< an estimate; negative when unknown (always, for the exact method)
+  double energy = 0;              ///< of the iteration, leaf or merge that just ended
+  const IterationRecord* iteration = nullptr;    ///< exact method: the iteration just accepted
+  const HierarchyProgress* hierarchy = nullptr;  ///< hierarchical method: leaves and merges done
+};
 
 struct Options {
   /// "exact": the restricted diagram in the VOI at every step;
@@ -54,6 +65,14 @@ struct Options {
   /// default: the mesh then tiles the VOI exactly with planar faces.
   /// Cannot be combined with welding, which keeps points on planar facets.
   BoundaryMerge boundary;
+  /// Both methods: called after every accepted iteration (exact) or every
+  /// leaf and merge (hierarchical), one call at a time; returning false stops
+  /// the optimisation with the seeds reached (status stopped), and the mesh
+  /// is built from them. solver.on_iteration, if also set, is called first.
+  std::function<bool(const Progress&)> on_progress;
+  /// Refuse up front (InputError, with the estimate) a run whose estimated
+  /// peak memory exceeds the machine's available memory.
+  bool check_memory = true;
   /// Throws InputError naming the first invalid option.
   void validate() const;
 };

@@ -3,9 +3,12 @@
 //   f_CVT(x) = sum_i E_i,   E_i = int_{V_i} ||M(y) (y - x_i)||_p^p dy          eq. (1), (5)
 //
 // computed by cubature: each piece of a restricted cell is cut into tetrahedra
-// T joining the seed x_i to the triangles of its faces (cell_fan.hpp), and
+// T = (x_i, foot of x_i on a face's plane, an edge of that face), and
 //
 //   E_i^h = sum_T |T| sum_q w_q f_i(y_q),  y_q = sum_j l_qj v_j(T),  f_i(y) = ||M(y)(y - x_i)||_p^p.
+//
+// A uniform M is integrated exactly instead, over the fan of tetrahedra
+// (x_i, a triangle of a face), from closed-form moments.
 //
 // The gradient is that of E^h itself, so that the line search sees the
 // derivative of the number it minimises. The cell's vertices v are
@@ -46,17 +49,20 @@ struct CellIntegrals {
   double mass = 0;              ///< int rho
   Vec3 moment = Vec3::Zero();   ///< int rho y (Lloyd: centroid = moment / mass)
   Vec3 centroid = Vec3::Zero(); ///< geometric centroid
-  Mat3 covariance = Mat3::Zero(); ///< int (y-c)(y-c)^T / volume (shape ratio)
+  Mat3 covariance = Mat3::Zero(); ///< int (y-c)(y-c)^T / volume (shape ratio), with Moments::Second
 };
 
 /// What integrate computes: everything, or (Lloyd) the energy and moments alone.
 enum class Derivatives { Gradient, None };
+/// Moments about the seed: the first (centroid), or also the second (covariance).
+enum class Moments { First, Second };
 
 class LpEnergy {
  public:
   /// p: even >= 2. The volume rule has degree p + margin (rounded up to odd):
   /// with margin 1 exact for a constant M, whose integrand has degree p.
-  LpEnergy(const Field& field, int p, int margin = 1, Derivatives derivatives = Derivatives::Gradient);
+  LpEnergy(const Field& field, int p, int margin = 1, Derivatives derivatives = Derivatives::Gradient,
+           Moments moments = Moments::First);
 
   int p() const { return p_; }
   const Field& field() const { return field_; }
@@ -72,6 +78,7 @@ class LpEnergy {
   const Field& field_;
   int p_;
   Derivatives derivatives_;
+  Moments moments_;
   SimplexRule volume_rule_;
 };
 

@@ -48,15 +48,18 @@ class Field {
   /// grad_rho, if given, is rho's gradient; otherwise it is taken by central differences.
   static Field isotropic(std::string name, Scalar rho, Gradient grad_rho = {});
 
+  /// Throws InputError naming y if the density is not positive and finite
+  /// there or M is not finite: every point the solver samples is checked.
   FieldSample sample(const Vec3& y, int p) const;
-  /// The sample and dM/dy: zero for a uniform field; M grad(rho) / (p rho) for an
+  /// The sample and dM/dy (checked as well): zero for a uniform field; M grad(rho) / (p rho) for an
   /// isotropic one; otherwise central differences of M with a step of 1e-7 of
   /// the length scale (truncation and rounding both below 1e-8 relative for a
   /// field smooth on that scale; wrong within a step of a kink of M).
   FieldJet jet(const Vec3& y, int p) const;
   /// Whether M depends on y at all (a uniform field is never sampled by the energy).
   bool varies() const { return !uniform_; }
-  double density(const Vec3& y) const { return rho_(y); }
+  /// rho(y), checked as sample's.
+  double density(const Vec3& y) const;
   const std::string& name() const { return name_; }
   /// The length over which the field varies (the step of jet's differences); make_field
   /// sets the domain's diagonal, and a field built by hand should be given one.
@@ -74,6 +77,8 @@ class Field {
   bool isotropic_ = false;
   FieldSample constant_;
   double length_scale_ = 1;
+  FieldSample evaluate(const Vec3& y, int p) const;
+  [[noreturn]] void reject(const Vec3& y, const std::string& what) const;
 };
 
 /// A built-in field by spec: iso, constant, radial[:cx,cy,cz], levy, cylinder,

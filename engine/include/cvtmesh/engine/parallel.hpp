@@ -1,5 +1,6 @@
 // The one gateway to the tasking library: every parallel loop of cvtmesh goes
-// through these helpers, so TBB appears nowhere else.
+// through these helpers, so TBB appears nowhere else (but inside CGAL's
+// parallel Delaunay insertion, which ThreadLimit bounds as well).
 #pragma once
 #include <cstddef>
 #include <functional>

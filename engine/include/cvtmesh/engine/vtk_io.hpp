@@ -1,6 +1,7 @@
-// Readers of VTK unstructured grids: XML .vtu with ASCII data arrays, and
-// legacy .vtk ASCII files (versions up to 5.1). Binary and appended data are
-// rejected with a clear message. Every error names the file and the line.
+// Readers of VTK unstructured grids: XML .vtu with ASCII, inline binary
+// (base64) or appended (raw or base64) data arrays, zlib-compressed or not,
+// and legacy .vtk ASCII files (versions up to 5.1; binary legacy files are
+// rejected with a clear message). Every error names the file and the line.
 #pragma once
 #include <string>
 #include <vector>

@@ -3,6 +3,7 @@
 // (a parent starts when both children are done), re-optimising junctions.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "cvtmesh/kdtree/kdtree.hpp"
@@ -10,11 +11,28 @@
 
 namespace cvtmesh {
 
+/// Where the hierarchy stands, after each leaf or merge that ends.
+struct HierarchyProgress {
+  int leaves_done = 0, leaves = 0, merges_done = 0, merges = 0;
+  const char* finished = "";  ///< "leaf" or "merge": what just ended
+  double energy = 0;          ///< its final energy (a leaf's on its box, a merge's restricted energy)
+  double seconds = 0;         ///< since the optimisation started
+  /// Estimated from the seeds still to optimise at the pace so far (merges
+  /// counted at the pace of the merges done, or a fifth of a leaf's per seed
+  /// before the first one); negative before any leaf has ended.
+  double remaining_seconds = -1;
+};
+
 struct HierarchyOptions {
   SplitOptions split;
   SolverOptions solver;  ///< for the leaves (Lloyd, progressive L-BFGS) and merges (p, tolerance)
   MergeOptions merge;
   std::uint64_t seed = 1;  ///< leaf sampling: leaf k uses seed + k
+  /// Called after each leaf and merge, one call at a time (from the worker
+  /// that finished it); returning false stops the run: running leaves and
+  /// merges end at their next iteration, leaves not started keep their
+  /// samples and merges only concatenate (status stopped).
+  std::function<bool(const HierarchyProgress&)> on_progress;
 };
 
 struct HierarchyReport {

@@ -33,7 +33,8 @@ struct MergeReport {
 };
 
 /// seeds: both children's seeds, concatenated; updated in place. solver gives
-/// p, the cubature margin and the stopping tolerance.
+/// p, the cubature margin and the stopping tolerance; its deadline and
+/// on_iteration stop the descent (status time_limit or stopped).
 MergeReport merge_children(const Box& parent, int axis, double cut, const Field& field, std::vector<Vec3>& seeds,
                            const SolverOptions& solver, const MergeOptions& options);
 

@@ -1,0 +1,64 @@
+// cvtmesh-bench iso: the isotropic reference case of geogram's volumetric CVT
+// (unit box, p = 2, N = 100,000 seeds, 2 threads): evaluation time by stage and
+// the default run's wall time and normalised second moment G = E N^(2/3) / 3.
+#include "bench.hpp"
+
+#include <cmath>
+
+#include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/parallel.hpp"
+#include "cvtmesh/engine/rvd.hpp"
+#include "cvtmesh/engine/sampling.hpp"
+
+namespace cvtmesh::bench {
+
+nlohmann::json iso(const Args& args) {
+  const int n = args.seeds > 0 ? args.seeds : 100000;
+  const int p = args.p > 0 ? args.p : 2;
+  const int threads = args.threads > 0 ? args.threads : 2;
+  const ThreadLimit limit(threads);
+  const Domain box = make_box(Box{Vec3(0, 0, 0), Vec3(1, 1, 1)});
+  const Field field = make_field("iso", box);
+  const Region region = Region::voi(box);
+  const std::vector<Vec3> seeds = sample_seeds(box, field, n, 1);
+
+  const LpEnergy energy(field, p);
+  std::vector<double> eval, delaunay, clipping;
+  for (int r = 0; r < args.repeats; ++r) {
+    eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));
+    delaunay.push_back(seconds([&] { delaunay_neighbours(seeds); }));
+    const RestrictedDiagram rvd(region, seeds);
+    clipping.push_back(seconds([&] {
+      parallel_for(seeds.size(), [&](std::size_t i) {
+        thread_local std::vector<ConvexCell> pieces;
+        rvd.cell(static_cast<int>(i), pieces);
+      });
+    }));
+  }
+  const double e = median(eval), d = median(delaunay), c = median(clipping);
+  nlohmann::json out = {
+      {"benchmark", "iso"},  {"case", "unit box, iso"},  {"seeds", n},         {"p", p},
+      {"threads", threads},  {"repeats", args.repeats},  {"eval_seconds", e},
+      {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}},
+      {"targets", {{"eval_seconds", 0.4}, {"run_seconds", 20.0}, {"G", 0.0797}}}};
+  if (!args.run) return out;
+  Options opt;
+  opt.seeds = n;
+  opt.threads = threads;
+  opt.solver.p = p;
+  Report report;
+  const double run = seconds([&] { report = mesh(box, field, opt).report; });
+  // Normalised second moment of the unit box's cells: E N^(2/3) / 3 for p = 2.
+  out["G"] = report.energy * std::pow(static_cast<double>(n), 2.0 / 3.0) / 3.0;
+  out["energy"] = report.energy;
+  out["run_seconds"] = run;
+  out["run_iterations"] = report.iterations;
+  out["run_evaluations"] = report.evaluations;
+  out["run_status"] = report.status;
+  out["valid"] = report.valid;
+  return out;
+}
+
+}  // namespace cvtmesh::bench
