@@ -29,7 +29,7 @@ nlohmann::json core(const Args& args) {
   lloyd_only.max_iterations = 0;
   const std::vector<Vec3> seeds = optimise(sample_seeds(cube, field, n, 1), region, field, lloyd_only).seeds;
 
-  const LpEnergy energy(field, p);
+  const LpEnergy energy(field, p, 1, Derivatives::Total);  // as the solver evaluates
   std::vector<double> eval, delaunay, clipping;
   for (int r = 0; r < args.repeats; ++r) {
     eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));

@@ -24,7 +24,7 @@ nlohmann::json iso(const Args& args) {
   const Region region = Region::voi(box);
   const std::vector<Vec3> seeds = sample_seeds(box, field, n, 1);
 
-  const LpEnergy energy(field, p);
+  const LpEnergy energy(field, p, 1, Derivatives::Total);  // as the solver evaluates
   std::vector<double> eval, delaunay, clipping;
   for (int r = 0; r < args.repeats; ++r) {
     eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));

@@ -146,7 +146,7 @@ int energy(const EnergyArgs& a) {
   validate_field(field, domain, a.p);
   const std::vector<Vec3> seeds = read_points(a.seeds_in);
   const ThreadLimit limit(a.threads);
-  const Evaluation ev = evaluate(Region::voi(domain), LpEnergy(field, a.p), seeds);
+  const Evaluation ev = evaluate(Region::voi(domain), LpEnergy(field, a.p, 1, Derivatives::Total), seeds);
   if (!a.gradient_out.empty()) write_points(a.gradient_out, ev.gradient);
   std::printf("energy %.17g\n", ev.energy);
   return 0;

@@ -168,8 +168,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   } else {
     out.seeds = hierarchical_seeds(domain, field, timed, out.report);
   }
-  const LpEnergy lp(field, options.solver.p, options.solver.cubature_margin, Derivatives::Gradient,
-                  Moments::Second);
+  const LpEnergy lp(field, options.solver.p, options.solver.cubature_margin, Derivatives::Total, Moments::Second);
   const Evaluation ev = evaluate(region, lp, out.seeds);
   out.mesh = build_mesh(region, out.seeds, options.boundary);
   out.report.cleaning = clean_mesh(out.mesh, options.clean);

@@ -78,12 +78,13 @@ void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, 
 // polynomial, and dh_n/dz_j = h_(n-1)(z, z_j) = sum_t z_j^t h_(n-1-t)(z).
 // Returns sum_f = E_T / |T| and dfdy[j] = dE_T/dv_j / |T| at fixed |T|; adds
 // int_T of the Hessian block of eq. (6) to *hessian if given.
-void uniform_tet(const Mat3& M, int p, const Vec3 w[4], double vol, double& sum_f, Vec3 dfdy[4], Mat3* hessian) {
+void uniform_tet(const Mat3& M, int p, const Vec3 w[4], double vol, double& sum_f, Vec3* dfdy, Mat3* hessian) {
   const double cp = 6.0 / ((p + 1.0) * (p + 2.0) * (p + 3.0));
   const double cp2 = 6.0 / ((p - 1.0) * p * (p + 1.0));
   double h[33];  // h_0..h_p, p <= 32
   sum_f = 0;
-  for (int j = 0; j < 4; ++j) dfdy[j].setZero();
+  if (dfdy)
+    for (int j = 0; j < 4; ++j) dfdy[j].setZero();
   for (int k = 0; k < 3; ++k) {
     double z[4];
     for (int j = 0; j < 4; ++j) z[j] = M.row(k).dot(w[j]);
@@ -93,6 +94,7 @@ void uniform_tet(const Mat3& M, int p, const Vec3 w[4], double vol, double& sum_
       for (int n = 1; n <= p; ++n) h[n] += z[j] * h[n - 1];
     sum_f += cp * h[p];
     if (hessian) hessian->noalias() += (p * (p - 1) * cp2 * h[p - 2] * vol) * (M.row(k).transpose() * M.row(k));
+    if (!dfdy) continue;
     for (int j = 0; j < 4; ++j) {
       double dh = 0, zt = 1;
       for (int t = 0; t < p; ++t, zt *= z[j]) dh += zt * h[p - 1 - t];
@@ -121,7 +123,7 @@ void closed_form_tet(const FieldSample& field, int p, const Vec3& xi, const Vec3
   const Vec3 w[4] = {t[0] - xi, t[1] - xi, t[2] - xi, t[3] - xi};
   const Vec3 sum_w = w[0] + w[1] + w[2] + w[3];
   CellIntegrals& out = sums.out;
-  uniform_tet(field.M, p, w, vol, terms.sum_f, terms.dfdy, gradient ? &out.hessian : nullptr);
+  uniform_tet(field.M, p, w, vol, terms.sum_f, gradient ? terms.dfdy : nullptr, gradient ? &out.hessian : nullptr);
   out.energy += vol * terms.sum_f;
   out.volume += vol;
   out.mass += vol * field.rho;
@@ -225,17 +227,41 @@ LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivative
       moments_(moments),
       volume_rule_(grundmann_moeller(3, p + margin)) {
   if (p < 2 || p % 2) throw std::invalid_argument("the power p must be even and >= 2");
+  if (!field.varies() && p == 2) {
+    const Mat3 S = field.sample(Vec3::Zero(), p).M.transpose() * field.sample(Vec3::Zero(), p).M;
+    const double s = S.trace() / 3;
+    if ((S - s * Mat3::Identity()).norm() <= 1e-14 * s) isotropic_scale_ = s;
+  }
 }
 
 CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
                                   const Neighbours& neighbours, Vec3* cross) const {
-  const bool gradient = derivatives_ == Derivatives::Gradient;
+  const bool gradient = derivatives_ != Derivatives::None;
   const bool second = moments_ == Moments::Second;
   if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());
   const Vec3& xi = seeds[i];
   const bool uniform = !field_.varies();
   const FieldSample at_seed = uniform ? field_.sample(xi, p_) : FieldSample{};
   CellSums sums;
+  if (derivatives_ == Derivatives::Total && isotropic_scale_ > 0) {
+    // f = s |y - x_i|^2 is continuous across bisectors, so the facet terms of
+    // Proposition 1 cancel in the sum: dE/dx_i = 2 s int (x_i - y), eq. (3).
+    for (const ConvexCell& piece : pieces)
+      for_each_fan_tet(piece, xi, [&](const int*, const Vec3& t0, const Vec3& t1, const Vec3& t2, const Vec3& t3) {
+        const Vec3 t[4] = {t0, t1, t2, t3};
+        TetTerms terms;
+        closed_form_tet(at_seed, p_, xi, t, tet_volume(t0, t1, t2, t3), false, second, sums, terms);
+      });
+    CellIntegrals& out = sums.out;
+    out.gradient = -2 * isotropic_scale_ * sums.first_moment;
+    out.hessian = 2 * isotropic_scale_ * out.volume * Mat3::Identity();  // eq. (6)
+    if (out.volume > 0) {
+      const Vec3 m = sums.first_moment / out.volume;
+      out.centroid = xi + m;
+      if (second) out.covariance = sums.second_moment / out.volume - m * m.transpose();
+    }
+    return out;
+  }
   thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
   thread_local VertexFaces faces;
   for (const ConvexCell& piece : pieces) {

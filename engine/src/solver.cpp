@@ -80,7 +80,7 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   if (options.lloyd_iterations > 0) add("lloyd", 2, lloyd(seeds, region, field, warm, step_tol, record));
   auto halted = [&] { return result.status == Termination::Stopped || result.status == Termination::TimeLimit; };
   for (int p = options.progressive ? 2 : options.p; p <= options.p && !halted(); p += 2) {
-    const LpEnergy energy(field, p, options.cubature_margin);
+    const LpEnergy energy(field, p, options.cubature_margin, Derivatives::Total);
     add("descent", p, descend(seeds, full_objective(region, energy), region.box, p, p < options.p ? warm : options,
                               step_tol, record));
   }

@@ -5,6 +5,7 @@
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/domain_io.hpp"
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
@@ -259,6 +260,29 @@ TEST_CASE("for a uniform M the closed-form moments equal the cubature, for p = 2
       CHECK((a.cell[i].hessian - b.cell[i].hessian).norm() <= 1e-10 * b.cell[i].hessian.norm());
       CHECK((a.cell[i].covariance - b.cell[i].covariance).norm() <= 1e-10 * b.cell[i].covariance.norm() + 1e-300);
       CHECK(a.cell[i].volume == Approx(b.cell[i].volume).epsilon(1e-12));
+    }
+  }
+}
+
+TEST_CASE("the total gradient of an isotropic field at p = 2 is eq. (3)'s, equal to the sum of the exact derivatives") {
+  const Domain torus = make_torus(1, 0.4, 1500);
+  const Region region = Region::voi(torus);
+  const Mat3 rotation = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  for (const Field& field :
+       {make_field("iso", torus), Field::uniform("scaled rotation", 1.7 * rotation), make_field("constant", torus)}) {
+    INFO(field.name());
+    const std::vector<Vec3> seeds = sample_seeds(torus, field, 300, 71);
+    for (int p : {2, 4}) {
+      const Evaluation a = evaluate(region, LpEnergy(field, p, 1, Derivatives::Gradient), seeds);
+      const Evaluation b = evaluate(region, LpEnergy(field, p, 1, Derivatives::Total), seeds);
+      CHECK(b.energy == Approx(a.energy).epsilon(1e-12));
+      double scale = 0;
+      for (const Vec3& g : a.gradient) scale = std::max(scale, g.norm());
+      for (std::size_t i = 0; i < seeds.size(); ++i) {
+        CHECK((a.gradient[i] - b.gradient[i]).norm() <= 1e-10 * scale);
+        CHECK((a.cell[i].hessian - b.cell[i].hessian).norm() <= 1e-10 * a.cell[i].hessian.norm());
+        CHECK(a.cell[i].volume == Approx(b.cell[i].volume).epsilon(1e-12));
+      }
     }
   }
 }

@@ -52,8 +52,11 @@ struct CellIntegrals {
   Mat3 covariance = Mat3::Zero(); ///< int (y-c)(y-c)^T / volume (shape ratio), with Moments::Second
 };
 
-/// What integrate computes: everything, or (Lloyd) the energy and moments alone.
-enum class Derivatives { Gradient, None };
+/// What integrate computes: everything; or the gradient of the total energy
+/// only, where integrate may fold dE_i/dx_k into dE_i/dx_i when their sum over
+/// the cells is unchanged (an isotropic uniform field at p = 2, whose facet
+/// terms cancel); or (Lloyd) the energy and moments alone.
+enum class Derivatives { Gradient, Total, None };
 /// Moments about the seed: the first (centroid), or also the second (covariance).
 enum class Moments { First, Second };
 
@@ -80,6 +83,7 @@ class LpEnergy {
   Derivatives derivatives_;
   Moments moments_;
   SimplexRule volume_rule_;
+  double isotropic_scale_ = 0;  ///< s where M^T M = s I everywhere and p = 2, else 0
 };
 
 }  // namespace cvtmesh
