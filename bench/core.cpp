@@ -1,14 +1,13 @@
 // cvtmesh-bench core: where the exact method's time goes on test5-constant
 // (cube20, constant anisotropy), N = 10,000 seeds, p = 4, 2 threads.
 #include "bench.hpp"
+#include "evaluation_times.hpp"
 
 #include <chrono>
 
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
-#include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
-#include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 
 namespace cvtmesh::bench {
@@ -29,25 +28,10 @@ nlohmann::json core(const Args& args) {
   lloyd_only.max_iterations = 0;
   const std::vector<Vec3> seeds = optimise(sample_seeds(cube, field, n, 1), region, field, lloyd_only).seeds;
 
-  const LpEnergy energy(field, p, 1, Derivatives::Total);  // as the solver evaluates
-  std::vector<double> eval, delaunay, clipping;
-  for (int r = 0; r < args.repeats; ++r) {
-    eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));
-    delaunay.push_back(seconds([&] { delaunay_neighbours(seeds); }));
-    const RestrictedDiagram rvd(region, seeds);
-    clipping.push_back(seconds([&] {
-      parallel_for(seeds.size(), [&](std::size_t i) {
-        thread_local std::vector<ConvexCell> pieces;
-        rvd.cell(static_cast<int>(i), pieces);
-      });
-    }));
-  }
-  const double e = median(eval), d = median(delaunay), c = median(clipping);
-  nlohmann::json out = {
-      {"benchmark", "core"}, {"case", "test5-constant"}, {"seeds", n},         {"p", p},
-      {"threads", threads},  {"repeats", args.repeats},  {"eval_seconds", e}, {"evals_per_second", 1.0 / e},
-      {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}},
-      {"targets", {{"eval_seconds", 0.12}}}};
+  nlohmann::json out = evaluation_times(region, field, p, seeds, args.repeats);
+  out.update(nlohmann::json{
+      {"benchmark", "core"}, {"case", "test5-constant"}, {"seeds", n}, {"p", p}, {"threads", threads},
+      {"repeats", args.repeats}, {"targets", {{"eval_seconds", 0.12}}}});
   if (!args.run) return out;
   Options opt;
   opt.seeds = n;

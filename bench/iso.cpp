@@ -2,14 +2,13 @@
 // (unit box, p = 2, N = 100,000 seeds, 2 threads): evaluation time by stage and
 // the default run's wall time and normalised second moment G = E N^(2/3) / 3.
 #include "bench.hpp"
+#include "evaluation_times.hpp"
 
 #include <cmath>
 
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
-#include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
-#include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 
 namespace cvtmesh::bench {
@@ -24,25 +23,10 @@ nlohmann::json iso(const Args& args) {
   const Region region = Region::voi(box);
   const std::vector<Vec3> seeds = sample_seeds(box, field, n, 1);
 
-  const LpEnergy energy(field, p, 1, Derivatives::Total);  // as the solver evaluates
-  std::vector<double> eval, delaunay, clipping;
-  for (int r = 0; r < args.repeats; ++r) {
-    eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));
-    delaunay.push_back(seconds([&] { delaunay_neighbours(seeds); }));
-    const RestrictedDiagram rvd(region, seeds);
-    clipping.push_back(seconds([&] {
-      parallel_for(seeds.size(), [&](std::size_t i) {
-        thread_local std::vector<ConvexCell> pieces;
-        rvd.cell(static_cast<int>(i), pieces);
-      });
-    }));
-  }
-  const double e = median(eval), d = median(delaunay), c = median(clipping);
-  nlohmann::json out = {
-      {"benchmark", "iso"},  {"case", "unit box, iso"},  {"seeds", n},         {"p", p},
-      {"threads", threads},  {"repeats", args.repeats},  {"eval_seconds", e},
-      {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}},
-      {"targets", {{"eval_seconds", 0.4}, {"run_seconds", 20.0}, {"G", 0.0797}}}};
+  nlohmann::json out = evaluation_times(region, field, p, seeds, args.repeats);
+  out.update(nlohmann::json{
+      {"benchmark", "iso"}, {"case", "unit box, iso"}, {"seeds", n}, {"p", p}, {"threads", threads},
+      {"repeats", args.repeats}, {"targets", {{"eval_seconds", 0.4}, {"run_seconds", 20.0}, {"G", 0.0797}}}});
   if (!args.run) return out;
   Options opt;
   opt.seeds = n;

@@ -55,7 +55,7 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
   // Scratch buffers reused from clip to clip (bound once: each thread_local
   // access costs a lookup); the result is built in a scratch cell and swapped in.
   struct Crossing {
-    int a, b, id;
+    int inside, id, next;  // next: the following crossing on the same outside vertex
   };
   struct Scratch {
     std::vector<double> dist;
@@ -63,6 +63,7 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
     std::vector<int> new_index;
     std::vector<char> on_plane;  // by new vertex id
     std::vector<Crossing> crossing;
+    std::vector<int> first_crossing;  // by outside vertex, the head of its crossings
     std::vector<std::pair<int, int>> rim;  // output edges in the plane
     std::vector<int> next;
     ConvexCell out;
@@ -109,17 +110,25 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
       on_plane.push_back(side[v] == 0);
     }
   }
+  // Each cut edge is met twice, once from each of its faces: the new vertex is
+  // made at the first meeting and found again, among the few crossings of the
+  // edge's outside vertex, at the second.
   std::vector<Crossing>& crossing = sc.crossing;
   crossing.clear();
+  sc.first_crossing.assign(nv, -1);
+  int* first_crossing = sc.first_crossing.data();
   auto crossing_vertex = [&](int a, int b) {
+    const int in = side[a] < 0 ? a : b, outv = side[a] < 0 ? b : a;
+    for (int c = first_crossing[outv]; c >= 0; c = crossing[c].next)
+      if (crossing[c].inside == in) return crossing[c].id;
+    // Interpolated from the lower index, whichever face meets the edge first.
     const int lo = std::min(a, b), hi = std::max(a, b);
-    for (const Crossing& c : crossing)
-      if (c.a == lo && c.b == hi) return c.id;
     const double t = dist[lo] / (dist[lo] - dist[hi]);
     const int id = static_cast<int>(out.vertex_.size());
     out.vertex_.push_back(vertex_[lo] + t * (vertex_[hi] - vertex_[lo]));
     on_plane.push_back(1);
-    crossing.push_back({lo, hi, id});
+    crossing.push_back({in, id, first_crossing[outv]});
+    first_crossing[outv] = static_cast<int>(crossing.size()) - 1;
     return id;
   };
 

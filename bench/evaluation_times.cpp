@@ -1,0 +1,31 @@
+#include "evaluation_times.hpp"
+
+#include "bench.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/parallel.hpp"
+#include "cvtmesh/engine/rvd.hpp"
+
+namespace cvtmesh::bench {
+
+nlohmann::json evaluation_times(const Region& region, const Field& field, int p, const std::vector<Vec3>& seeds,
+                                int repeats) {
+  const LpEnergy energy(field, p, 1, Derivatives::Total);  // as the solver evaluates
+  std::vector<double> eval, delaunay, clipping;
+  for (int r = 0; r < repeats; ++r) {
+    eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));
+    delaunay.push_back(seconds([&] { delaunay_neighbours(seeds); }));
+    const RestrictedDiagram rvd(region, seeds);
+    clipping.push_back(seconds([&] {
+      parallel_for(seeds.size(), [&](std::size_t i) {
+        thread_local std::vector<ConvexCell> pieces;
+        rvd.cell(static_cast<int>(i), pieces);
+      });
+    }));
+  }
+  const double e = median(eval), d = median(delaunay), c = median(clipping);
+  return {{"eval_seconds", e},
+          {"evals_per_second", 1.0 / e},
+          {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}}};
+}
+
+}  // namespace cvtmesh::bench
