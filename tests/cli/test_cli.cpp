@@ -200,3 +200,20 @@ TEST_CASE("a run that cannot fit in memory is refused up front with its estimate
   check_rejected("--seeds 50000000", "needs about");
   check_rejected("--seeds 50000000 --method hierarchical", "are available; use fewer seeds");
 }
+
+TEST_CASE("progress goes to stderr as plain lines when it is not a terminal, and --quiet silences it") {
+  const std::string common = "run --seeds 300 --p 4 --out \"\" ";
+  const Outcome exact = run(common);
+  REQUIRE(exact.code == 0);
+  CHECK(exact.err.find("descent p=2  iter    1") != std::string::npos);
+  CHECK(exact.err.find("descent p=4") != std::string::npos);
+  CHECK(exact.err.find('\r') == std::string::npos);  // no in-place rewriting off a terminal
+  const Outcome hier = run("run --seeds 600 --p 4 --out \"\" --method hierarchical --leaf-seeds 100 --depth 2");
+  REQUIRE(hier.code == 0);
+  // One line per leaf and merge: 4 leaves and 3 merges at depth 2.
+  CHECK(std::count(hier.err.begin(), hier.err.end(), '\n') == 7);
+  CHECK(hier.err.find("leaves 1/4  merges 0/3  leaf energy") != std::string::npos);
+  CHECK(hier.err.find("leaves 4/4  merges 3/3  merge energy") != std::string::npos);
+  CHECK(hier.err.find("s left") != std::string::npos);
+  CHECK(run(common + "--quiet").err.empty());
+}
