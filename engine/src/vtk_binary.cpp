@@ -14,7 +14,7 @@ namespace cvtmesh::vtk {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what); }
+[[noreturn]] void fail(const std::string& what) { throw DecodeError(what); }
 
 void to_host_order(char* p, std::size_t width, bool big_endian) {
   if (big_endian) std::reverse(p, p + width);  // cvtmesh runs on little-endian machines

@@ -154,10 +154,12 @@ VtkGrid read_vtu(const std::string& path, std::string text) {
       if ((comps.empty() || comps == "1") && v.size() == static_cast<std::size_t>(nc)) g.cell_data.emplace_back(name, std::move(v));
     }
   };
-  auto numbers = [&](const std::string& bytes, const std::string& type, std::size_t at) {
+  // An array's values from its encoded bytes; the decoder's reason becomes an error at the array's line.
+  auto decode = [&](const char* data, std::size_t size, bool base64, const std::string& type, std::size_t at) {
     try {
+      const std::string bytes = base64 ? vtk::decode_base64(data, size, encoding) : vtk::decode_raw(data, size, encoding);
       return vtk::to_numbers(bytes, type, encoding);
-    } catch (const std::runtime_error& e) {
+    } catch (const vtk::DecodeError& e) {
       xml.fail(at, e.what());
     }
   };
@@ -200,13 +202,8 @@ VtkGrid read_vtu(const std::string& path, std::string text) {
       const std::size_t size = t.size() - underscore - 1;
       for (const AppendedArray& a : appended) {
         if (a.offset >= size) xml.fail(a.at, "an offset inside the appended data");
-        try {
-          const std::string bytes = enc == "raw" ? vtk::decode_raw(data + a.offset, size - a.offset, encoding)
-                                                 : vtk::decode_base64(data + a.offset, size - a.offset, encoding);
-          store(a.section, a.name, a.components, numbers(bytes, a.type, a.at), a.at);
-        } catch (const std::runtime_error& e) {
-          xml.fail(a.at, e.what());
-        }
+        store(a.section, a.name, a.components, decode(data + a.offset, size - a.offset, enc == "base64", a.type, a.at),
+              a.at);
       }
       appended.clear();
       break;
@@ -218,12 +215,7 @@ VtkGrid read_vtu(const std::string& path, std::string text) {
         store(section, name, comps, xml.numbers(tag), at);
       } else if (format == "binary") {
         const std::size_t close = xml.closing(tag, "DataArray");
-        try {
-          const std::string bytes = vtk::decode_base64(xml.text().data() + tag.end, close - tag.end, encoding);
-          store(section, name, comps, numbers(bytes, type, at), at);
-        } catch (const std::runtime_error& e) {
-          xml.fail(at, e.what());
-        }
+        store(section, name, comps, decode(xml.text().data() + tag.end, close - tag.end, true, type, at), at);
       } else if (format == "appended") {
         const std::string off = xml.attribute(tag, "offset");
         char* e = nullptr;

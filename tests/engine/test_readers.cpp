@@ -191,6 +191,13 @@ TEST_CASE("malformed surfaces and VTK files name the line") {
                                          "<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n"
                                          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">\n")),
       Contains("bad9.vtu:6: expected </DataArray>"));
+  // A decoding error names the file and line once.
+  CHECK_THROWS_WITH(
+      load_domain(write_file("badtype.vtu", "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n"
+                                            "<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n"
+                                            "<DataArray type=\"Float65\" NumberOfComponents=\"3\" format=\"binary\">"
+                                            "AAAAAAAAAAA=</DataArray>\n")),
+      Catch::Matchers::Matches("[^:]*badtype\\.vtu:6: expected a data type VTK writes \\(found \"Float65\"\\)"));
   CHECK_THROWS_WITH(
       load_domain(write_file("bad10.vtu", "<VTKFile type=\"UnstructuredGrid\">\n<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\">"
                                           "\n<Points>\n<DataArray format=\"ascii\">\n0 0 x\n</DataArray>\n")),
