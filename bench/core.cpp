@@ -1,7 +1,7 @@
 // cvtmesh-bench core: where the exact method's time goes on test5-constant
 // (cube20, constant anisotropy), N = 10,000 seeds, p = 4, 2 threads.
 #include "bench.hpp"
-#include "evaluation_times.hpp"
+#include "timings.hpp"
 
 #include <chrono>
 
@@ -33,17 +33,7 @@ nlohmann::json core(const Args& args) {
       {"benchmark", "core"}, {"case", "test5-constant"}, {"seeds", n}, {"p", p}, {"threads", threads},
       {"repeats", args.repeats}, {"targets", {{"eval_seconds", 0.12}}}});
   if (!args.run) return out;
-  Options opt;
-  opt.seeds = n;
-  opt.threads = threads;
-  opt.solver.p = p;
-  Report report;
-  out["solve_seconds"] = seconds([&] { report = mesh(cube, field, opt).report; });
-  out["solve_iterations"] = report.iterations;
-  out["solve_evaluations"] = report.evaluations;
-  out["solve_status"] = report.status;
-  out["energy"] = report.energy;
-  out["valid"] = report.valid;
+  out.update(default_run(cube, field, n, p, threads, "solve"));
   return out;
 }
 

@@ -2,7 +2,7 @@
 // (unit box, p = 2, N = 100,000 seeds, 2 threads): evaluation time by stage and
 // the default run's wall time and normalised second moment G = E N^(2/3) / 3.
 #include "bench.hpp"
-#include "evaluation_times.hpp"
+#include "timings.hpp"
 
 #include <cmath>
 
@@ -28,20 +28,9 @@ nlohmann::json iso(const Args& args) {
       {"benchmark", "iso"}, {"case", "unit box, iso"}, {"seeds", n}, {"p", p}, {"threads", threads},
       {"repeats", args.repeats}, {"targets", {{"eval_seconds", 0.4}, {"run_seconds", 20.0}, {"G", 0.0797}}}});
   if (!args.run) return out;
-  Options opt;
-  opt.seeds = n;
-  opt.threads = threads;
-  opt.solver.p = p;
-  Report report;
-  const double run = seconds([&] { report = mesh(box, field, opt).report; });
+  out.update(default_run(box, field, n, p, threads, "run"));
   // Normalised second moment of the unit box's cells: E N^(2/3) / 3 for p = 2.
-  out["G"] = report.energy * std::pow(static_cast<double>(n), 2.0 / 3.0) / 3.0;
-  out["energy"] = report.energy;
-  out["run_seconds"] = run;
-  out["run_iterations"] = report.iterations;
-  out["run_evaluations"] = report.evaluations;
-  out["run_status"] = report.status;
-  out["valid"] = report.valid;
+  out["G"] = out["energy"].get<double>() * std::pow(static_cast<double>(n), 2.0 / 3.0) / 3.0;
   return out;
 }
 

@@ -1,6 +1,7 @@
-#include "evaluation_times.hpp"
+#include "timings.hpp"
 
 #include "bench.hpp"
+#include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
@@ -26,6 +27,19 @@ nlohmann::json evaluation_times(const Region& region, const Field& field, int p,
   return {{"eval_seconds", e},
           {"evals_per_second", 1.0 / e},
           {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}}};
+}
+
+nlohmann::json default_run(const Domain& domain, const Field& field, int seeds, int p, int threads,
+                           const std::string& name) {
+  Options opt;
+  opt.seeds = seeds;
+  opt.threads = threads;
+  opt.solver.p = p;
+  Report report;
+  const double wall = seconds([&] { report = mesh(domain, field, opt).report; });
+  return {{name + "_seconds", wall},         {name + "_iterations", report.iterations},
+          {name + "_evaluations", report.evaluations}, {name + "_status", report.status},
+          {"energy", report.energy},         {"valid", report.valid}};
 }
 
 }  // namespace cvtmesh::bench

@@ -201,15 +201,28 @@ void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, 
 // The tetrahedra (x_i, v_0, v_k, v_(k+1)) of each face's fan from x_i. A
 // uniform field is integrated exactly, so any decomposition gives the same
 // E_i, continuous in the seeds; this one has the fewest tetrahedra.
+// tet(v, t): v the piece's vertices t_1..t_3, t the tetrahedron (t_0 = x_i).
 template <class Tet>
 void for_each_fan_tet(const ConvexCell& piece, const Vec3& xi, Tet&& tet) {
   for (int face = 0; face < piece.face_count(); ++face) {
     const int* loop = piece.face_begin(face);
     for (int k = 1; k + 1 < piece.face_size(face); ++k) {
       const int v[3] = {loop[0], loop[k], loop[k + 1]};
-      tet(v, Vec3(xi), piece.vertex(v[0]), piece.vertex(v[1]), piece.vertex(v[2]));
+      const Vec3 t[4] = {xi, piece.vertex(v[0]), piece.vertex(v[1]), piece.vertex(v[2])};
+      tet(v, t);
     }
   }
+}
+
+// The cell's centroid, and its covariance with Moments::Second, from the moments about x_i.
+CellIntegrals finish(CellSums& sums, const Vec3& xi, bool second) {
+  CellIntegrals& out = sums.out;
+  if (out.volume > 0) {
+    const Vec3 m = sums.first_moment / out.volume;
+    out.centroid = xi + m;
+    if (second) out.covariance = sums.second_moment / out.volume - m * m.transpose();
+  }
+  return out;
 }
 
 // d|T|/dt_j (j = 1..3) for |T| = (t1 - t0) . ((t2 - t0) x (t3 - t0)) / 6; d|T|/dt_0 is minus their sum.
@@ -228,7 +241,8 @@ LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivative
       volume_rule_(grundmann_moeller(3, p + margin)) {
   if (p < 2 || p % 2) throw std::invalid_argument("the power p must be even and >= 2");
   if (!field.varies() && p == 2) {
-    const Mat3 S = field.sample(Vec3::Zero(), p).M.transpose() * field.sample(Vec3::Zero(), p).M;
+    const Mat3 M = field.sample(Vec3::Zero(), p).M;
+    const Mat3 S = M.transpose() * M;
     const double s = S.trace() / 3;
     if ((S - s * Mat3::Identity()).norm() <= 1e-14 * s) isotropic_scale_ = s;
   }
@@ -247,20 +261,13 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
     // f = s |y - x_i|^2 is continuous across bisectors, so the facet terms of
     // Proposition 1 cancel in the sum: dE/dx_i = 2 s int (x_i - y), eq. (3).
     for (const ConvexCell& piece : pieces)
-      for_each_fan_tet(piece, xi, [&](const int*, const Vec3& t0, const Vec3& t1, const Vec3& t2, const Vec3& t3) {
-        const Vec3 t[4] = {t0, t1, t2, t3};
+      for_each_fan_tet(piece, xi, [&](const int*, const Vec3 t[4]) {
         TetTerms terms;
-        closed_form_tet(at_seed, p_, xi, t, tet_volume(t0, t1, t2, t3), false, second, sums, terms);
+        closed_form_tet(at_seed, p_, xi, t, tet_volume(t[0], t[1], t[2], t[3]), false, second, sums, terms);
       });
-    CellIntegrals& out = sums.out;
-    out.gradient = -2 * isotropic_scale_ * sums.first_moment;
-    out.hessian = 2 * isotropic_scale_ * out.volume * Mat3::Identity();  // eq. (6)
-    if (out.volume > 0) {
-      const Vec3 m = sums.first_moment / out.volume;
-      out.centroid = xi + m;
-      if (second) out.covariance = sums.second_moment / out.volume - m * m.transpose();
-    }
-    return out;
+    sums.out.gradient = -2 * isotropic_scale_ * sums.first_moment;
+    sums.out.hessian = 2 * isotropic_scale_ * sums.out.volume * Mat3::Identity();  // eq. (6)
+    return finish(sums, xi, second);
   }
   thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
   thread_local VertexFaces faces;
@@ -268,9 +275,8 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
     if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
     Vec3 own = Vec3::Zero();  // the apex's and the feet's share of dE_i/dx_i
     if (uniform) {
-      for_each_fan_tet(piece, xi, [&](const int v[3], const Vec3& t0, const Vec3& t1, const Vec3& t2, const Vec3& t3) {
-        const Vec3 t[4] = {t0, t1, t2, t3};
-        const double vol = tet_volume(t0, t1, t2, t3);
+      for_each_fan_tet(piece, xi, [&](const int v[3], const Vec3 t[4]) {
+        const double vol = tet_volume(t[0], t[1], t[2], t[3]);
         TetTerms terms;
         closed_form_tet(at_seed, p_, xi, t, vol, gradient, second, sums, terms);
         if (!gradient) return;
@@ -311,13 +317,7 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
     add_vertex_terms(piece, faces, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
     sums.out.gradient += own;
   }
-  CellIntegrals& out = sums.out;
-  if (out.volume > 0) {
-    const Vec3 m = sums.first_moment / out.volume;
-    out.centroid = xi + m;
-    if (second) out.covariance = sums.second_moment / out.volume - m * m.transpose();
-  }
-  return out;
+  return finish(sums, xi, second);
 }
 
 }  // namespace cvtmesh

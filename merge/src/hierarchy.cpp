@@ -33,8 +33,8 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
   // A stop asked by the progress callback reaches running solves through
   // their iteration callback, and the tasks not started yet directly.
   std::atomic<bool> stop{false};
-  SolverOptions leaf_solver = options.solver;
-  leaf_solver.on_iteration = [&stop](const IterationRecord&) { return !stop.load(); };
+  SolverOptions task_solver = options.solver;  // of the leaves and the merges
+  task_solver.on_iteration = [&stop](const IterationRecord&) { return !stop.load(); };
   MergeOptions concatenate = options.merge;
   concatenate.reoptimise = false;
 
@@ -74,13 +74,13 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
     if (nd.leaf()) {
       const auto start = std::chrono::steady_clock::now();
       std::vector<Vec3> start_seeds = sample_seeds(nd.box, field, nd.seeds, options.seed + n);
-      const bool late = leaf_solver.deadline && start >= *leaf_solver.deadline;
+      const bool late = task_solver.deadline && start >= *task_solver.deadline;
       if (late || stop) {  // the leaf keeps its samples
         seeds[n] = std::move(start_seeds);
         leaf_status[n] = late ? Termination::TimeLimit : Termination::Stopped;
         return;
       }
-      SolveResult r = optimise(std::move(start_seeds), Region::of_box(nd.box), field, leaf_solver);
+      SolveResult r = optimise(std::move(start_seeds), Region::of_box(nd.box), field, task_solver);
       seeds[n] = std::move(r.seeds);
       leaf_iterations[n] = r.iterations;
       leaf_evaluations[n] = r.evaluations;
@@ -97,9 +97,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
       std::vector<Vec3>().swap(seeds[c]);
     }
     const bool stopped = stop;
-    SolverOptions merge_solver = options.solver;
-    merge_solver.on_iteration = leaf_solver.on_iteration;
-    merged[n] = merge_children(nd.box, nd.axis, nd.cut, field, s, merge_solver, stopped ? concatenate : options.merge);
+    merged[n] = merge_children(nd.box, nd.axis, nd.cut, field, s, task_solver, stopped ? concatenate : options.merge);
     if (stopped) merged[n].status = Termination::Stopped;
     seconds[n] = since(start);
     report_progress(false, nd.seeds, seconds[n], merged[n].energy_after);
