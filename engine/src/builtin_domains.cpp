@@ -1,5 +1,7 @@
 #include "cvtmesh/engine/builtin_domains.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -22,16 +24,59 @@ void add_quad(Surface& s, int a, int b, int c, int d) {
   s.facet.push_back({a, c, d});
 }
 
-}  // namespace
-
-Domain make_box(const Box& box, int tets) {
-  Surface s;
-  for (int k = 0; k < 8; ++k)
-    s.point.emplace_back(k & 1 ? box.hi.x() : box.lo.x(), k & 2 ? box.hi.y() : box.lo.y(),
-                         k & 4 ? box.hi.z() : box.lo.z());
-  s.facet = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
-  return tetrahedralize(s, switches_for(box.volume(), tets), "box");
+// The box cut into n[0] x n[1] x n[2] cells, each split into six tetrahedra
+// along its main diagonal (Kuhn's subdivision: conforming across cells).
+Domain make_grid(const Box& box, const std::array<int, 3>& n, const std::string& name) {
+  const Vec3 side = box.hi - box.lo;
+  std::vector<Vec3> pts;
+  auto id = [&](int i, int j, int k) { return (k * (n[1] + 1) + j) * (n[0] + 1) + i; };
+  for (int k = 0; k <= n[2]; ++k)
+    for (int j = 0; j <= n[1]; ++j)
+      for (int i = 0; i <= n[0]; ++i)
+        pts.push_back(box.lo + Vec3(side.x() * i / n[0], side.y() * j / n[1], side.z() * k / n[2]));
+  // Corner c of a cell is x + 2y + 4z; the six tetrahedra share the diagonal 0-7.
+  const int kuhn[6][4] = {{0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}};
+  std::vector<std::array<int, 4>> tets;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        int corner[8];
+        for (int c = 0; c < 8; ++c) corner[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+        for (const auto& t : kuhn) {
+          std::array<int, 4> tet = {corner[t[0]], corner[t[1]], corner[t[2]], corner[t[3]]};
+          if (tet_volume(pts[tet[0]], pts[tet[1]], pts[tet[2]], pts[tet[3]]) < 0) std::swap(tet[2], tet[3]);
+          tets.push_back(tet);
+        }
+      }
+  return Domain(name, std::move(pts), std::move(tets));
 }
+
+// Cells per side for about `tets` tetrahedra in nearly cubic cells. A side
+// thinner than the cell gets one layer: a quality mesher would need
+// tetrahedra as small as the thinnest side, millions for a thin plate.
+std::array<int, 3> cells_for(const Vec3& side, int tets) {
+  std::array<int, 3> n{1, 1, 1};
+  std::array<bool, 3> thin{false, false, false};
+  for (int pass = 0; pass < 3; ++pass) {
+    double volume = 1, cells = std::max(1.0, tets / 6.0);
+    int free = 0;
+    for (int a = 0; a < 3; ++a)
+      if (!thin[a]) volume *= side[a], ++free;
+    if (free == 0) break;
+    const double h = std::pow(volume / cells, 1.0 / free);
+    bool changed = false;
+    for (int a = 0; a < 3; ++a)
+      if (!thin[a] && side[a] < h) thin[a] = changed = true;
+    if (!changed) {
+      for (int a = 0; a < 3; ++a)
+        if (!thin[a]) n[a] = std::max(1, static_cast<int>(std::lround(side[a] / h)));
+      break;
+    }
+  }
+  return n;
+}
+
+}  // namespace
 
 Domain make_torus(double R, double r, int tets) {
   const int nu = 48, nv = 16;
@@ -83,27 +128,10 @@ Domain make_sphere_hole(double hole) {
   return tetrahedralize(s, switches_for(volume, 6000), "sphere-hole");
 }
 
-Domain make_cube_grid(int n) {
-  std::vector<Vec3> pts;
-  auto id = [&](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) pts.emplace_back(double(i) / n, double(j) / n, double(k) / n);
-  // Kuhn split along the main diagonal 0-7 (corner c = x + 2y + 4z): conforming across hexahedra.
-  const int kuhn[6][4] = {{0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}};
-  std::vector<std::array<int, 4>> tets;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        int corner[8];
-        for (int c = 0; c < 8; ++c) corner[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-        for (const auto& t : kuhn) {
-          std::array<int, 4> tet = {corner[t[0]], corner[t[1]], corner[t[2]], corner[t[3]]};
-          if (tet_volume(pts[tet[0]], pts[tet[1]], pts[tet[2]], pts[tet[3]]) < 0) std::swap(tet[2], tet[3]);
-          tets.push_back(tet);
-        }
-      }
-  return Domain("cube" + std::to_string(n), std::move(pts), std::move(tets));
+Domain make_box(const Box& box, int tets) {
+  return make_grid(box, cells_for(box.hi - box.lo, tets), "box");
 }
+
+Domain make_cube_grid(int n) { return make_grid(Box{Vec3(0, 0, 0), Vec3(1, 1, 1)}, {n, n, n}, "cube" + std::to_string(n)); }
 
 }  // namespace cvtmesh

@@ -38,11 +38,13 @@ void check_run(const Result& r, const Domain& d) {
 // seed may leave (the box moved from 4.4760690286779111e-06, +0.5% after 15
 // iterations), then the gradient of the cubature energy itself, with cells cut
 // into tetrahedra from the seed and the feet of its faces (the torus's radial
-// field varies: it moved from 0.00014565655455213607, +6e-6).
+// field varies: it moved from 0.00014565655455213607, +6e-6), then the box's
+// tetrahedra (a grid instead of TetGen's quality mesh: other initial seeds;
+// 4.4985587520001388e-06 before, still far from converged after 15 iterations).
 // Tolerance 1e-6 relative: the pipeline is deterministic (fixed seed, sums in
 // seed order), so only a change of compiler or of floating-point environment
 // may move it, and such a change should be looked at.
-constexpr double REGRESSION_BOX_ENERGY = 4.4985587520001388e-06;
+constexpr double REGRESSION_BOX_ENERGY = 4.6732096255727443e-06;
 constexpr double REGRESSION_TORUS_ENERGY = 0.000145664566271563;
 
 // Runs the stored case and compares its final energy with the stored value.

@@ -37,11 +37,20 @@ def check_cell_sizes(grid, volume, problems):
         problems.append(f"vtkCellSizeFilter gives {(vtk_volume <= 0).sum()} cells a non-positive volume")
     if volume is not None and abs(vtk_volume.sum() - volume) > 1e-8 * volume:
         problems.append(f"vtkCellSizeFilter volumes sum to {vtk_volume.sum()!r}, expected {volume!r}")
-    ours = grid.GetCellData().GetArray("volume")
+    # VTK's polyhedron volume is an approximation where a cell has two vertices
+    # very close together (1.3e-5 apart in a cell of size 0.15 moved its volume
+    # by 1e-6 relative, while the face stream's exact sum matches the mesh's).
+    ours = cd_volume(grid)
     if ours is not None:
-        diff = np.abs(numpy_support.vtk_to_numpy(ours) - vtk_volume).max()
-        if diff > 1e-9 * vtk_volume.max():
-            problems.append(f"vtkCellSizeFilter and the mesh's volume array differ by up to {diff!r}")
+        diff = (np.abs(ours - vtk_volume) / ours).max()
+        if diff > 1e-5:
+            problems.append(f"vtkCellSizeFilter and the mesh's volume array differ by up to {diff!r} relative")
+
+
+def cd_volume(grid):
+    """The mesh's own `volume` cell array, or None."""
+    arr = grid.GetCellData().GetArray("volume")
+    return None if arr is None else numpy_support.vtk_to_numpy(arr)
 
 
 def main():
@@ -79,6 +88,7 @@ def main():
     stream = numpy_support.vtk_to_numpy(grid.GetFaces())
     where = numpy_support.vtk_to_numpy(grid.GetFaceLocations())
     total = 0.0
+    ours = cd_volume(grid)
     for c in range(n):
         k = where[c]
         nfaces = stream[k]
@@ -105,6 +115,9 @@ def main():
                     break
         if vol <= 0:
             problems.append(f"cell {c} has volume {vol} (faces not oriented outwards)")
+            break
+        if ours is not None and abs(vol - ours[c]) > 1e-10 * ours[c]:
+            problems.append(f"cell {c}: volume {vol!r} from its faces, {ours[c]!r} in the volume array")
             break
         total += vol
     if a.volume is not None and abs(total - a.volume) > 1e-8 * a.volume:

@@ -4,7 +4,7 @@
 
 namespace cvtmesh {
 
-/// The box [lo, hi], tetrahedralised by TetGen (about `tets` quality tetrahedra).
+/// The box [lo, hi] as a grid of nearly cubic cells of six tetrahedra each (about `tets`).
 Domain make_box(const Box& box, int tets = 3000);
 /// Torus around the z axis, major radius R, minor radius r (TetGen).
 Domain make_torus(double R, double r, int tets = 4000);
