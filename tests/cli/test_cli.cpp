@@ -10,9 +10,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "support/files.hpp"
+#include "support/tools.hpp"
 #include "support/polyhedra_vtu.hpp"
 
 namespace {
+
+using cvtmesh::test::scratch;
+using cvtmesh::test::write_file;
 
 struct Outcome {
   int code;
@@ -27,9 +32,7 @@ std::string slurp(const std::string& path) {
 }
 
 Outcome run(const std::string& args) {
-  // Per process: CTest runs test cases concurrently.
-  const std::string tag = std::to_string(::getpid());
-  const std::string out = "/tmp/cvtmesh_cli_out" + tag, err = "/tmp/cvtmesh_cli_err" + tag;
+  const std::string out = scratch("stdout"), err = scratch("stderr");
   const std::string cmd = std::string(CVTMESH_BIN_DIR) + "/cvtmesh " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
@@ -37,15 +40,9 @@ Outcome run(const std::string& args) {
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = "/tmp/cvtmesh_cli_" + std::to_string(::getpid()) + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 // One line on stderr, exit code 2, no output file left behind.
 void check_rejected(const std::string& args, const std::string& expected) {
-  const std::string mesh = "/tmp/cvtmesh_cli_rejected" + std::to_string(::getpid()) + ".vtu";
+  const std::string mesh = scratch("rejected.vtu");
   std::remove(mesh.c_str());
   const Outcome o = run("run --quiet --out " + mesh + " " + args);
   INFO(args << "\nstderr: " << o.err);
@@ -58,8 +55,7 @@ void check_rejected(const std::string& args, const std::string& expected) {
 }  // namespace
 
 TEST_CASE("the default run writes a VTU that VTK reads back, and a report") {
-  const std::string tag = std::to_string(::getpid());
-  const std::string mesh = "/tmp/cvtmesh_cli_default" + tag + ".vtu", report = "/tmp/cvtmesh_cli_default" + tag + ".json";
+  const std::string mesh = scratch("default.vtu"), report = scratch("default.json");
   const Outcome o = run("run --quiet --seeds 300 --max-iter 10 --out " + mesh + " --report " + report);
   REQUIRE(o.code == 0);
   CHECK(o.out.find("valid") != std::string::npos);
@@ -71,6 +67,7 @@ TEST_CASE("the default run writes a VTU that VTK reads back, and a report") {
                           "\"volume_ratio\"", "\"faces_per_cell\"", "\"G\"", "\"min_face_area\"",
                           "\"min_edge_length\"", "\"cleaning\"", "\"boundary_merge\""})
     CHECK(json.find(key) != std::string::npos);
+  cvtmesh::test::require_python_vtk();
   const std::string check = "/usr/bin/python3 " + std::string(CVTMESH_TEST_SCRIPTS) + "/check_vtu.py " + mesh +
                             " --convex --cells 300 --volume 1 --arrays seed_id,volume,energy,shape_ratio,grad_norm,"
                             "non_orthogonality,skewness,planarity,volume_ratio,faces_per_cell,G,min_face_area,min_edge_length";
@@ -79,7 +76,7 @@ TEST_CASE("the default run writes a VTU that VTK reads back, and a report") {
 
 TEST_CASE("energy prints f_CVT with 17 digits and the gradient per seed") {
   const std::string seeds = write_file("seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
-  const std::string grad = "/tmp/cvtmesh_cli_grad" + std::to_string(::getpid()) + ".xyz";
+  const std::string grad = scratch("grad.xyz");
   const Outcome a = run("energy --domain cube20 --field radial --p 4 --seeds-in " + seeds + " --gradient-out " + grad);
   REQUIRE(a.code == 0);
   const std::string last = a.out.substr(a.out.rfind(' ') + 1);
@@ -123,10 +120,8 @@ TEST_CASE("--help documents every option") {
 }
 
 TEST_CASE("check accepts the meshes run writes (binary and ASCII VTU, ASCII and binary OpenFOAM) and exits 0") {
-  const std::string tag = std::to_string(::getpid());
-  const std::string mesh = "/tmp/cvtmesh_cli_check" + tag + ".vtu", foam = "/tmp/cvtmesh_cli_check_foam" + tag,
-                    bin = "/tmp/cvtmesh_cli_check_bin" + tag, report = "/tmp/cvtmesh_cli_check" + tag + ".json",
-                    ascii = "/tmp/cvtmesh_cli_check_ascii" + tag + ".vtu";
+  const std::string mesh = scratch("check.vtu"), foam = scratch("check_foam"), bin = scratch("check_bin"),
+                    report = scratch("check.json"), ascii = scratch("check_ascii.vtu");
   const std::string common = "run --quiet --domain torus --seeds 200 --max-iter 5 ";
   REQUIRE(run(common + "--out " + mesh + " --openfoam " + foam).code == 0);
   REQUIRE(run(common + "--out " + ascii + " --ascii --openfoam " + bin + " --openfoam-binary").code == 0);

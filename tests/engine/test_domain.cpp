@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -8,10 +9,12 @@
 #include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/error.hpp"
 #include "support/files.hpp"
+#include "support/tools.hpp"
 
 using namespace cvtmesh;
 using Catch::Matchers::Contains;
 
+using test::scratch;
 using test::write_file;
 
 namespace {
@@ -28,10 +31,29 @@ TEST_CASE("cube20 is the unit cube split into 48000 tetrahedra, convex") {
   CHECK(d.hull().volume() == Approx(1.0).epsilon(1e-12));
 }
 
-TEST_CASE("built-in TetGen domains have the expected volumes") {
+TEST_CASE("a box is a grid of nearly cubic cells, with one layer across a thin side") {
   const Domain box = load_domain("box:0,0,0,2,1,1");
   CHECK(box.volume() == Approx(2.0).epsilon(1e-12));
   CHECK(box.is_convex());
+  CHECK(box.walls().size() == 6);
+  CHECK(box.tets().size() > 2000);
+  CHECK(box.tets().size() < 4000);
+  // 1 x 1 x 0.001: TetGen's quality mesh of it took over a minute and 1.3 GB.
+  const Domain plate = load_domain("box:0,0,0,1,1,0.001");
+  CHECK(plate.volume() == Approx(1e-3).epsilon(1e-12));
+  REQUIRE(plate.is_convex());
+  CHECK(plate.walls().size() == 6);
+  CHECK(plate.tets().size() < 4000);
+  int spanning = 0;  // tetrahedra from the bottom to the top face: all of them, in one layer
+  for (const auto& t : plate.tets()) {
+    double zmin = 1, zmax = 0;
+    for (int v : t) zmin = std::min(zmin, plate.points()[v].z()), zmax = std::max(zmax, plate.points()[v].z());
+    spanning += zmin == 0 && zmax == 1e-3;
+  }
+  CHECK(spanning == static_cast<int>(plate.tets().size()));
+}
+
+TEST_CASE("built-in TetGen domains have the expected volumes") {
   const Domain torus = load_domain("torus");
   // A polygonal torus (48 x 16) is a little smaller than 2 pi^2 R r^2.
   CHECK(torus.volume() == Approx(2 * M_PI * M_PI * 0.16).epsilon(0.03));
@@ -60,20 +82,20 @@ TEST_CASE("a non-manifold boundary is rejected") {
 TEST_CASE("TetGen .node/.ele files are read; malformed ones name the line") {
   write_file("a.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n");
   write_file("a.ele", "1 4 1\n0 0 1 2 3 7\n");
-  const Domain d = read_tetgen("/tmp/cvtmesh_test_a.node");
+  const Domain d = read_tetgen(scratch("a.node"));
   CHECK(d.volume() == Approx(1.0 / 6));
   CHECK(d.tet_region()[0] == 7);
   write_file("b.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 x 0\n3 0 0 1\n");
   write_file("b.ele", "1 4 0\n0 0 1 2 3\n");
-  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_test_b.node"), Contains("b.node:4: expected a coordinate"));
+  CHECK_THROWS_WITH(read_tetgen(scratch("b.node")), Contains("b.node:4: expected a coordinate"));
   write_file("c.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n");
-  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_test_c.node"), Contains("the file ended"));
+  CHECK_THROWS_WITH(read_tetgen(scratch("c.node")), Contains("the file ended"));
   write_file("d.node", "");
-  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_test_d.node"), Contains("empty"));
-  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_no_such.node"), Contains("cannot open"));
+  CHECK_THROWS_WITH(read_tetgen(scratch("d.node")), Contains("empty"));
+  CHECK_THROWS_WITH(read_tetgen(scratch("no_such.node")), Contains("cannot open"));
   write_file("e.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n");
   write_file("e.ele", "1 4 0\n0 0 1 2 8\n");
-  CHECK_THROWS_WITH(read_tetgen("/tmp/cvtmesh_test_e.ele"), Contains("e.ele:2: point index 8 is out of range"));
+  CHECK_THROWS_WITH(read_tetgen(scratch("e.ele")), Contains("e.ele:2: point index 8 is out of range"));
 }
 
 TEST_CASE("Medit .mesh files are read; malformed ones name the line") {
@@ -108,7 +130,8 @@ TEST_CASE("Gmsh .msh files written by gmsh itself (2.2 and 4.1) are read with th
                                      "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 2, 1};\n"
                                      "Physical Volume(7) = {1};\nMesh.CharacteristicLengthMax = 0.4;\n");
   for (const char* format : {"msh22", "msh41"}) {
-    const std::string out = "/tmp/cvtmesh_test_box_" + std::string(format) + ".msh";
+    const std::string out = scratch("box_") + std::string(format) + ".msh";
+    test::require_program("gmsh", "gmsh");
     const std::string cmd = "gmsh -3 " + geo + " -format " + format + " -o " + out + " > /dev/null 2>&1";
     REQUIRE(std::system(cmd.c_str()) == 0);
     const Domain d = load_domain(out);
@@ -142,7 +165,8 @@ TEST_CASE("Gmsh physical surfaces become named surface labels") {
                                      "Physical Surface(\"sides\", 4) = {2, 3, 4, 5, 6};\n"
                                      "Mesh.CharacteristicLengthMax = 0.5;\n");
   for (const char* format : {"msh22", "msh41"}) {
-    const std::string out = "/tmp/cvtmesh_test_labelled_" + std::string(format) + ".msh";
+    const std::string out = scratch("labelled_") + std::string(format) + ".msh";
+    test::require_program("gmsh", "gmsh");
     REQUIRE(std::system(("gmsh -3 " + geo + " -format " + format + " -o " + out + " > /dev/null 2>&1").c_str()) == 0);
     const Domain d = load_domain(out);
     INFO(format);

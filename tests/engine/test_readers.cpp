@@ -11,9 +11,11 @@
 #include "cvtmesh/engine/surface_io.hpp"
 #include "cvtmesh/engine/vtk_io.hpp"
 #include "support/files.hpp"
+#include "support/tools.hpp"
 
 using namespace cvtmesh;
 using Catch::Matchers::Contains;
+using test::scratch;
 using test::write_file;
 
 namespace {
@@ -64,10 +66,12 @@ std::vector<std::array<Vec3, 3>> cube_triangles() {
 
 TEST_CASE("VTK tetrahedral meshes written by gmsh and by VTK (.vtk 2.0 and 5.1, ASCII and binary .vtu) are read") {
   const std::string geo = write_file("readers_box.geo", kBoxGeo);
-  const std::string vtk2 = "/tmp/cvtmesh_test_readers_box.vtk";
+  const std::string vtk2 = scratch("readers_box.vtk");
+  test::require_program("gmsh", "gmsh");
   REQUIRE(std::system(("gmsh -3 " + geo + " -format vtk -o " + vtk2 + " > /dev/null 2>&1").c_str()) == 0);
-  const std::string vtu = "/tmp/cvtmesh_test_readers_box.vtu", vtk51 = "/tmp/cvtmesh_test_readers_box51.vtk",
-                    prefix = "/tmp/cvtmesh_test_readers_box";
+  const std::string vtu = scratch("readers_box.vtu"), vtk51 = scratch("readers_box51.vtk"),
+                    prefix = scratch("readers_box");
+  test::require_python_vtk();
   REQUIRE(std::system(("/usr/bin/python3 " CVTMESH_TEST_SCRIPTS "/make_vtk_inputs.py " + vtk2 + " " + vtu + " " +
                        vtk51 + " " + prefix).c_str()) == 0);
   std::vector<std::string> paths = {vtk2, vtu, vtk51};
@@ -91,8 +95,10 @@ TEST_CASE("VTK tetrahedral meshes written by gmsh and by VTK (.vtk 2.0 and 5.1, 
 
 TEST_CASE("corrupt binary VTU files are rejected, never read out of bounds") {
   const std::string geo = write_file("readers_corrupt.geo", kBoxGeo);
-  const std::string vtk2 = "/tmp/cvtmesh_test_corrupt.vtk", prefix = "/tmp/cvtmesh_test_corrupt";
+  const std::string vtk2 = scratch("corrupt.vtk"), prefix = scratch("corrupt");
+  test::require_program("gmsh", "gmsh");
   REQUIRE(std::system(("gmsh -3 " + geo + " -format vtk -o " + vtk2 + " > /dev/null 2>&1").c_str()) == 0);
+  test::require_python_vtk();
   REQUIRE(std::system(("/usr/bin/python3 " CVTMESH_TEST_SCRIPTS "/make_vtk_inputs.py " + vtk2 + " " + prefix +
                        ".vtu " + prefix + "51.vtk " + prefix).c_str()) == 0);
   for (const char* variant : {"appended-raw-zlib", "appended-raw", "appended-base64-zlib", "inline-base64-zlib",
@@ -155,7 +161,8 @@ TEST_CASE("closed surfaces (OFF, OBJ, ASCII and binary STL) are tetrahedralised 
 
 TEST_CASE("an STL surface written by gmsh itself is read") {
   const std::string geo = write_file("readers_box_stl.geo", kBoxGeo);
-  const std::string stl = "/tmp/cvtmesh_test_readers_box.stl";
+  const std::string stl = scratch("readers_box.stl");
+  test::require_program("gmsh", "gmsh");
   REQUIRE(std::system(("gmsh -2 -save_all " + geo + " -format stl -o " + stl + " > /dev/null 2>&1").c_str()) == 0);
   const Domain d = load_domain(stl);
   CHECK(d.volume() == Approx(2.0).epsilon(1e-6));

@@ -13,8 +13,10 @@
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/vtk_io.hpp"
 #include "cvtmesh/postprocess/vtu_writer.hpp"
+#include "support/files.hpp"
 
 using namespace cvtmesh;
+using test::scratch;
 
 namespace {
 void check_conforming(const Region& region, const std::vector<Vec3>& seeds) {
@@ -76,7 +78,7 @@ TEST_CASE("a mesh with a missing face is reported open") {
 TEST_CASE("the VTU writer writes whole files with one value per cell") {
   const Domain cube = make_cube_grid(2);
   const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 20, 59));
-  const std::string path = "/tmp/cvtmesh_test_mesh.vtu";
+  const std::string path = scratch("mesh.vtu");
   std::vector<double> ids(mesh.cell_seed.begin(), mesh.cell_seed.end());
   write_vtu(path, mesh, {{"seed_id", ids}});
   std::ifstream in(path);
@@ -92,7 +94,7 @@ TEST_CASE("binary and ASCII VTU files read back to the same grid, binary bit for
   const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 200, 61));
   std::vector<double> ids(mesh.cell_seed.begin(), mesh.cell_seed.end()), third(ids.size());
   for (std::size_t c = 0; c < third.size(); ++c) third[c] = (c + 1) / 3.0;
-  const std::string bin = "/tmp/cvtmesh_test_binary.vtu", txt = "/tmp/cvtmesh_test_ascii.vtu";
+  const std::string bin = scratch("binary.vtu"), txt = scratch("ascii.vtu");
   write_vtu(bin, mesh, {{"seed_id", ids}, {"third", third}});
   write_vtu(txt, mesh, {{"seed_id", ids}, {"third", third}}, VtuEncoding::Ascii);
   const VtkGrid a = read_vtk_grid(bin), b = read_vtk_grid(txt);
@@ -136,7 +138,7 @@ std::vector<long> read_labels(const std::string& path) {
 TEST_CASE("the OpenFOAM case lists internal faces first, upper-triangular, owner below neighbour") {
   const Domain cube = make_cube_grid(3);
   const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 80, 61));
-  const std::string dir = "/tmp/cvtmesh_test_foam";
+  const std::string dir = scratch("foam");
   write_openfoam(dir, mesh);
   const auto owner = read_labels(dir + "/constant/polyMesh/owner");
   const auto neighbour = read_labels(dir + "/constant/polyMesh/neighbour");

@@ -13,6 +13,7 @@
 #include "support/polyhedra_vtu.hpp"
 
 using namespace cvtmesh;
+using test::scratch;
 using test::write_file;
 
 namespace {
@@ -57,7 +58,7 @@ TEST_CASE("OpenFOAM cases, ASCII and binary, are read back as written") {
   std::vector<std::string> problems;
   const PolyMesh mesh = read_polymesh(write_file("io_two_foam.vtu", two_boxes()), problems);
   for (bool binary : {false, true}) {
-    const std::string dir = "/tmp/cvtmesh_test_io_case" + std::to_string(binary);
+    const std::string dir = scratch("io_case") + std::to_string(binary);
     write_openfoam(dir, mesh, binary);
     const PolyMesh back = read_polymesh(dir, problems);
     CHECK(problems.empty());
@@ -83,11 +84,11 @@ TEST_CASE("truncated, damaged and garbage meshes are rejected without crashing")
   CHECK_THROWS_AS(read_polymesh(write_file("io_empty.vtu", ""), problems), InputError);
   CHECK_THROWS_AS(read_polymesh(write_file("io_garbage.vtu", std::string("\x89PNG\r\n\x1a\n\0\0\0", 11)), problems),
                   InputError);
-  CHECK_THROWS_AS(read_polymesh("/tmp/cvtmesh_test_io_missing.vtu", problems), InputError);
+  CHECK_THROWS_AS(read_polymesh(scratch("io_missing.vtu"), problems), InputError);
 
   const PolyMesh mesh = read_polymesh(write_file("io_two_cut.vtu", vtu), problems);
   for (bool binary : {false, true}) {
-    const std::string dir = "/tmp/cvtmesh_test_io_cutcase" + std::to_string(binary);
+    const std::string dir = scratch("io_cutcase") + std::to_string(binary);
     for (const char* file : {"points", "faces", "owner", "neighbour"}) {
       write_openfoam(dir, mesh, binary);
       const std::string path = dir + "/constant/polyMesh/" + file;

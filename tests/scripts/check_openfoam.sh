@@ -8,14 +8,9 @@ case_dir=$2
 shift 2
 rm -rf "$case_dir"
 "$bin" run --quiet --out "" --openfoam "$case_dir" "$@"
-if [ ! -f /usr/share/openfoam/etc/bashrc ]; then
-  echo "OpenFOAM is not installed (apt-get install openfoam)" >&2
-  exit 1
-fi
-set +eu
 # shellcheck disable=SC1091
-source /usr/share/openfoam/etc/bashrc
-set -eu
+source "$(dirname "$0")/require.sh"
+require_openfoam
 log=$(checkMesh -case "$case_dir" 2>&1)
 echo "$log" | tail -n 25
 echo "$log" | grep -q "Mesh OK." || { echo "checkMesh did not report Mesh OK." >&2; exit 1; }

@@ -6,6 +6,9 @@ set -euo pipefail
 bin=$1
 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
+# shellcheck disable=SC1091
+source "$here/require.sh"
+require_program gmsh gmsh
 rm -rf "$work"
 mkdir -p "$work"
 cat > "$work/box.geo" <<'GEO'

@@ -11,10 +11,9 @@ shift 2
 rm -rf "$work"
 mkdir -p "$work"
 "$bin" run --quiet --out "" --openfoam "$work/case" --report "$work/report.json" "$@"
-set +eu
 # shellcheck disable=SC1091
-source /usr/share/openfoam/etc/bashrc
-set -eu
+source "$(dirname "$0")/require.sh"
+require_openfoam
 checkMesh -case "$work/case" > "$work/checkMesh.log" 2>&1 || true
 /usr/bin/python3 - "$work/report.json" "$work/checkMesh.log" <<'PY'
 import json, re, sys
