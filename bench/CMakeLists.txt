@@ -1,5 +1,6 @@
 add_executable(cvtmesh-bench main.cpp timings.cpp core.cpp iso.cpp flatbox.cpp depths.cpp)
 target_link_libraries(cvtmesh-bench PRIVATE cvtmesh_api cvtmesh_cases CLI11::CLI11 nlohmann_json::nlohmann_json)
+cvtmesh_compile_settings(cvtmesh-bench)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
   message(WARNING "cvtmesh-bench measures a ${CMAKE_BUILD_TYPE} build: configure with -DCMAKE_BUILD_TYPE=Release")
 endif()

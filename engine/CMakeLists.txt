@@ -1,4 +1,4 @@
-add_library(cvtmesh_engine
+cvtmesh_module_library(cvtmesh_engine engine
   src/parallel.cpp
   src/convex_cell.cpp
   src/cubature.cpp
@@ -22,7 +22,6 @@ add_library(cvtmesh_engine
   src/solver.cpp
   src/seeds_io.cpp
   src/atomic_file.cpp)
-target_include_directories(cvtmesh_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
 # CGAL only where the Delaunay triangulation is built.
 set_source_files_properties(src/delaunay.cpp PROPERTIES COMPILE_DEFINITIONS "CGAL_DISABLE_ROUNDING_MATH_CHECK")

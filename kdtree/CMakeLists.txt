@@ -1,4 +1,3 @@
 find_package(GSL REQUIRED)
-add_library(cvtmesh_kdtree src/vegas.cpp src/kdtree.cpp)
-target_include_directories(cvtmesh_kdtree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+cvtmesh_module_library(cvtmesh_kdtree kdtree src/vegas.cpp src/kdtree.cpp)
 target_link_libraries(cvtmesh_kdtree PUBLIC cvtmesh_engine PRIVATE GSL::gsl)

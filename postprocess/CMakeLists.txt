@@ -1,4 +1,4 @@
-add_library(cvtmesh_postprocess
+cvtmesh_module_library(cvtmesh_postprocess postprocess
   src/polymesh.cpp
   src/boundary_facets.cpp
   src/build_mesh.cpp
@@ -10,7 +10,6 @@ add_library(cvtmesh_postprocess
   src/quality.cpp
   src/polymesh_io.cpp
   src/openfoam_writer.cpp)
-target_include_directories(cvtmesh_postprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine PRIVATE CGAL::CGAL)
 if(ZLIB_FOUND)
   target_compile_definitions(cvtmesh_postprocess PRIVATE CVTMESH_WITH_ZLIB)

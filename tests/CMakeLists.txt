@@ -1,10 +1,12 @@
 include(Catch)
 add_library(cvtmesh_test_main OBJECT main.cpp)
 target_link_libraries(cvtmesh_test_main PUBLIC Catch2::Catch2)
+cvtmesh_compile_settings(cvtmesh_test_main)
 
 function(cvtmesh_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:cvtmesh_test_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${CVTMESH_TEST_LIBS})
+  cvtmesh_compile_settings(${name})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE CVTMESH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                              CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
@@ -32,8 +34,16 @@ set(CVTMESH_TEST_LIBS "")
 cvtmesh_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli cvtmesh)
 
-add_test(NAME example_embed COMMAND cvtmesh-example-embed 300 ${CMAKE_CURRENT_BINARY_DIR}/example_torus.vtu)
-set_tests_properties(example_embed PROPERTIES TIMEOUT 300)
+# The CMake package as a user gets it: installed into a temporary prefix, the
+# example project (examples/) built against it there and run; then the same
+# from the Debian package that cpack makes.
+add_test(NAME package_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/package_install)
+add_test(NAME package_deb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_deb.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/package_deb)
+set_tests_properties(package_install package_deb PROPERTIES TIMEOUT 600)
 
 set(CVTMESH_TEST_LIBS cvtmesh_kdtree)
 cvtmesh_test(test_kdtree kdtree/test_kdtree.cpp)
@@ -79,7 +89,7 @@ set_tests_properties(checkMesh_patches_binary PROPERTIES TIMEOUT 300)
 # The readers' tests again, with the readers compiled under AddressSanitizer
 # and UBSan: no malformed file may make them read out of bounds.
 option(CVTMESH_ASAN_READERS "Build and run the reader tests under AddressSanitizer" ON)
-if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE)
+if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE AND NOT CVTMESH_TSAN)
   set(src ${PROJECT_SOURCE_DIR})
   add_executable(test_readers_asan
     ${src}/engine/src/parallel.cpp ${src}/engine/src/convex_cell.cpp ${src}/engine/src/box_tree.cpp
@@ -98,6 +108,7 @@ if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE)
                          -Wno-maybe-uninitialized
                          -fno-sanitize-recover=all)
   target_link_options(test_readers_asan PRIVATE -fsanitize=address,undefined)
+  cvtmesh_compile_settings(test_readers_asan)
   target_link_libraries(test_readers_asan PRIVATE Catch2::Catch2 Eigen3::Eigen TBB::tbb ${TETGEN_LIBRARY})
   if(ZLIB_FOUND)
     target_compile_definitions(test_readers_asan PRIVATE CVTMESH_WITH_ZLIB)
