@@ -16,8 +16,14 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
 using Cb = CGAL::Delaunay_triangulation_cell_base_3<K>;
+#ifndef CVTMESH_STD_THREADS
 // The concurrent data structure: CGAL inserts in parallel when given a lock grid.
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Parallel_tag>;
+#else
+// The ThreadSanitizer build has no TBB scheduler (parallel.cpp), and TBB's
+// allocator, which the concurrent structure uses, is not instrumented.
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+#endif
 using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 
 // Below this many seeds the locking costs more than a second thread gains.
@@ -51,12 +57,16 @@ Delaunay triangulate(const std::vector<Vec3>& seeds) {
       pts.emplace_back(K::Point_3(seeds[i].x(), seeds[i].y(), seeds[i].z()), i);
       box.extend(seeds[i]);
     }
-    if (ids.size() < parallel_insertion_seeds || ThreadLimit::active() < 2) return Delaunay(pts.begin(), pts.end());
-    Delaunay::Lock_data_structure locks(
-        CGAL::Bbox_3(box.lo.x(), box.lo.y(), box.lo.z(), box.hi.x(), box.hi.y(), box.hi.z()), 50);
-    Delaunay dt(pts.begin(), pts.end(), &locks);
-    dt.set_lock_data_structure(nullptr);
-    return dt;
+#ifndef CVTMESH_STD_THREADS
+    if (ids.size() >= parallel_insertion_seeds && ThreadLimit::active() >= 2) {
+      Delaunay::Lock_data_structure locks(
+          CGAL::Bbox_3(box.lo.x(), box.lo.y(), box.lo.z(), box.hi.x(), box.hi.y(), box.hi.z()), 50);
+      Delaunay dt(pts.begin(), pts.end(), &locks);
+      dt.set_lock_data_structure(nullptr);
+      return dt;
+    }
+#endif
+    return Delaunay(pts.begin(), pts.end());
   };
   std::vector<int> ids(seeds.size());
   std::iota(ids.begin(), ids.end(), 0);

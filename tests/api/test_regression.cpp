@@ -6,6 +6,7 @@
 
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/parallel.hpp"
 
 using namespace cvtmesh;
 
@@ -73,7 +74,10 @@ TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
   opt.threads = 1;
   const Result one = mesh(box, field, opt);
   opt.threads = 2;
+  const ThreadCensus census;
   const Result two = mesh(box, field, opt);
+  INFO("threads that ran the 2-thread run: " << census.threads() << " (the test needs two cores)");
+  REQUIRE(census.threads() >= 2);
   REQUIRE(one.seeds.size() == two.seeds.size());
   for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
   CHECK(one.mesh.face_points == two.mesh.face_points);

@@ -158,16 +158,16 @@ TEST_CASE("energy evaluation does not depend on the thread count") {
   const Domain cube = make_cube_grid(4);
   const Field field = make_field("levy", cube);
   const std::vector<Vec3> seeds = sample_seeds(cube, field, 200, 19);
-  double e1, e2;
+  double e1;
   {
     ThreadLimit one(1);
     e1 = evaluate(Region::voi(cube), LpEnergy(field, 4), seeds).energy;
   }
-  {
-    ThreadLimit two(2);
-    e2 = evaluate(Region::voi(cube), LpEnergy(field, 4), seeds).energy;
-  }
-  CHECK(e1 == e2);
+  ThreadLimit two(2);
+  const ThreadCensus census;
+  for (int run = 0; run < 5; ++run) CHECK(evaluate(Region::voi(cube), LpEnergy(field, 4), seeds).energy == e1);
+  INFO("threads that ran the 2-thread evaluations: " << census.threads() << " (the test needs two cores)");
+  CHECK(census.threads() >= 2);
 }
 
 

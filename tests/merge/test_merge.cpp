@@ -5,6 +5,7 @@
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/merge/junction.hpp"
@@ -151,7 +152,10 @@ TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
   opt.threads = 1;
   const Result one = mesh(box, field, opt);
   opt.threads = 2;
+  const ThreadCensus census;
   const Result two = mesh(box, field, opt);
+  INFO("threads that ran the 2-thread run: " << census.threads() << " (the test needs two cores)");
+  REQUIRE(census.threads() >= 2);
   CHECK(one.report.valid);
   CHECK(one.report.leaves == 4);
   CHECK(one.report.merges == 3);

@@ -29,4 +29,20 @@ class ThreadLimit {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Counts the distinct threads that run the bodies of parallel_for and
+/// parallel_invoke during its lifetime (one census at a time): tests of
+/// determinism across thread counts use it to know that two threads did run.
+class ThreadCensus {
+ public:
+  ThreadCensus();
+  ~ThreadCensus();
+  ThreadCensus(const ThreadCensus&) = delete;
+  ThreadCensus& operator=(const ThreadCensus&) = delete;
+  int threads() const;
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 }  // namespace cvtmesh
