@@ -267,8 +267,28 @@ double merge_skewed_boundary_faces(CellPolygons& cell, const std::vector<char>& 
   return volume_change;
 }
 
+// Where more than four cells meet (seeds on a lattice, or cospherical), each
+// cell's vertex lies on only some of the bisectors through it, and not every
+// seed of that point is a Delaunay neighbour of every other. The vertex is
+// named by all the seeds as near to it as `named[0]` (to rounding), found
+// from `named` outwards through Delaunay neighbours (the seeds of one empty
+// sphere are connected in the triangulation), so that every cell around the
+// point gives it the same name.
+void add_equidistant_seeds(const Vec3& x, const std::vector<Vec3>& seeds, const Neighbours& neighbours,
+                           std::vector<int>& named) {
+  const double r2 = (x - seeds[named[0]]).squaredNorm(), r = std::sqrt(r2);
+  const double tolerance = 1e-9 * r + 1e-13 * x.cwiseAbs().maxCoeff();
+  const double band = 2 * r * tolerance;  // on squared distances
+  for (std::size_t k = 0; k < named.size(); ++k)
+    for (const int* j = neighbours.begin(named[k]); j != neighbours.end(named[k]); ++j)
+      if (std::abs((x - seeds[*j]).squaredNorm() - r2) <= band &&
+          std::find(named.begin(), named.end(), *j) == named.end())
+        named.push_back(*j);
+}
+
 // The polygons of one seed's cell, pieces joined and vertices named.
 CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, const VoiTopology& voi,
+                           const RestrictedDiagram& rvd, const std::vector<Vec3>& seeds,
                            const BoundaryMerge& merge) {
   CellPolygons out;
   std::unordered_map<Key, int, KeyHash> local;
@@ -282,12 +302,15 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
     std::vector<int> id(piece.vertex_count(), -1);
     for (int v = 0; v < piece.vertex_count(); ++v) {
       if (through[v].empty()) continue;
-      std::vector<std::int64_t> atoms = {atom(kSeed, seed)}, voi_faces;
+      std::vector<std::int64_t> atoms, voi_faces;
+      std::vector<int> named = {seed};
       for (PlaneTag t : through[v]) {
-        if (t.kind() == PlaneKind::Bisector) atoms.push_back(atom(kSeed, t.id()));
+        if (t.kind() == PlaneKind::Bisector) named.push_back(static_cast<int>(t.id()));
         else if (t.kind() == PlaneKind::Wall) atoms.push_back(atom(kWall, t.id()));
         else voi_faces.push_back(t.id());
       }
+      add_equidistant_seeds(piece.vertex(v), seeds, rvd.neighbours(), named);
+      for (int j : named) atoms.push_back(atom(kSeed, j));
       bool inner = false;
       if (!voi_faces.empty()) {
         const auto [a, in] = voi.entity(voi_faces);
@@ -386,7 +409,7 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const 
       thread_local std::vector<ConvexCell> pieces;
       const int i = first + static_cast<int>(k);
       rvd.cell(i, pieces);
-      cells[k] = cell_polygons(i, pieces, voi, merge);
+      cells[k] = cell_polygons(i, pieces, voi, rvd, seeds, merge);
     });
     for (int k = 0; k < count; ++k) {
       const int i = first + k;
@@ -413,10 +436,20 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const 
                   : poly.tag.kind() == PlaneKind::Wall ? region.domain->wall_label(plane)
                                                        : facets->label(plane);
         }
+        // Vertices that got one name (where more than four cells meet) appear
+        // once; a face left with fewer than three is a point or an edge.
+        const std::size_t start = mesh.face_points.size();
         for (int v : poly.vertex) {
           const auto [it, fresh] = point_of.emplace(cp.key[v], static_cast<int>(mesh.points.size()));
           if (fresh) mesh.points.push_back(cp.position[v]);
-          mesh.face_points.push_back(it->second);
+          if (mesh.face_points.size() == start || mesh.face_points.back() != it->second)
+            mesh.face_points.push_back(it->second);
+        }
+        if (mesh.face_points.size() > start + 1 && mesh.face_points.back() == mesh.face_points[start])
+          mesh.face_points.pop_back();
+        if (mesh.face_points.size() < start + 3) {
+          mesh.face_points.resize(start);
+          continue;
         }
         mesh.face_offset.push_back(static_cast<int>(mesh.face_points.size()));
         mesh.owner.push_back(c);
