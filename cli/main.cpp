@@ -2,9 +2,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -23,7 +25,21 @@ namespace {
 
 using namespace cvtmesh;
 
-bool print_progress(const Progress& pr, bool terminal) {
+// SIGINT (Ctrl-C) asks the run to stop at its next iteration, leaf or merge,
+// and to write what it has (status "stopped"); a second one kills it.
+volatile std::sig_atomic_t interrupted = 0;
+
+void on_interrupt(int) { interrupted = 1; }
+
+void stop_on_interrupt() {
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  action.sa_flags = SA_RESETHAND;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+}
+
+void print_progress(const Progress& pr, bool terminal) {
   char line[200] = "";
   if (const IterationRecord* r = pr.iteration) {
     std::snprintf(line, sizeof line, "%-7s p=%-2d iter %4d  energy %.10e  |grad| %.3e  %.2fs", r->stage.c_str(), r->p,
@@ -37,7 +53,6 @@ bool print_progress(const Progress& pr, bool terminal) {
   if (terminal) std::fprintf(stderr, "\r%s\x1b[K", line);
   else std::fprintf(stderr, "%s\n", line);
   std::fflush(stderr);
-  return true;
 }
 
 struct RunArgs {
@@ -119,7 +134,12 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.solver.descent = a.descent == "steepest" ? Descent::Steepest : Descent::LBFGS;
   // One line rewritten in place on a terminal, plain lines otherwise.
   const bool terminal = ::isatty(::fileno(stderr));
-  if (!a.quiet) opt.on_progress = [terminal](const Progress& pr) { return print_progress(pr, terminal); };
+  const bool quiet = a.quiet;
+  opt.on_progress = [terminal, quiet](const Progress& pr) {
+    if (!quiet) print_progress(pr, terminal);
+    return !interrupted;
+  };
+  stop_on_interrupt();
   const Result res = mesh(domain, field, opt);
   if (!a.quiet && terminal) std::fputc('\n', stderr);
   if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data, a.ascii ? VtuEncoding::Ascii : VtuEncoding::Binary);

@@ -28,7 +28,7 @@ cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality
   postprocess/test_boundary_merge.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_api)
-cvtmesh_test(test_api api/test_regression.cpp)
+cvtmesh_test(test_api api/test_regression.cpp api/test_degenerate.cpp)
 
 set(CVTMESH_TEST_LIBS "")
 cvtmesh_test(test_cli cli/test_cli.cpp)
@@ -67,6 +67,12 @@ foreach(method exact hierarchical)
     set_tests_properties(checkMesh_${method}_${domain} PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()
+
+# SIGINT stops a run and writes what it has; SIGKILL mid-write leaves the previous file.
+add_test(NAME interrupt_and_kill
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_interrupt.sh $<TARGET_FILE:cvtmesh>
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+set_tests_properties(interrupt_and_kill PROPERTIES TIMEOUT 600)
 
 # The quality report agrees with checkMesh's skewness and non-orthogonality,
 # on the torus (where both are far from zero), with and without welding.
