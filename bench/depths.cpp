@@ -46,7 +46,7 @@ nlohmann::json depths(const Args& args) {
   Result exact_result;
   auto run = [&](const std::string& method, int depth, int threads) {
     Options o = opt;
-    o.method = method;
+    o.method = parse_method(method);
     o.depth = depth;
     o.threads = threads;
     if (method == "hierarchical") {
@@ -67,7 +67,7 @@ nlohmann::json depths(const Args& args) {
       for (const auto& [stage, sec] : r.stage_seconds) j["stage_seconds"][stage] = sec;
     } else {
       j["iterations"] = r.iterations;
-      j["status"] = r.status;
+      j["status"] = to_string(r.status);
       exact_result = std::move(res);
     }
     return j;

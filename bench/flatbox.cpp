@@ -31,17 +31,17 @@ nlohmann::json flatbox(const Args& args) {
   Options opt;
   opt.seeds = n;
   opt.solver.p = p;
-  opt.method = "hierarchical";
+  opt.method = Method::Hierarchical;
   opt.depth = 1;
   opt.leaf_seeds = 1;
-  opt.preprocess = "none";
+  opt.preprocess = Preprocess::None;
   opt.merge.reoptimise = false;
   const Result before = mesh(box, field, opt);
   opt.merge.reoptimise = true;
   double hier_seconds = 0;
   Result after;
   hier_seconds = seconds([&] { after = mesh(box, field, opt); });
-  opt.method = "exact";
+  opt.method = Method::Exact;
   Result exact;
   const double exact_seconds = seconds([&] { exact = mesh(box, field, opt); });
 

@@ -38,7 +38,7 @@ nlohmann::json default_run(const Domain& domain, const Field& field, int seeds, 
   Report report;
   const double wall = seconds([&] { report = mesh(domain, field, opt).report; });
   return {{name + "_seconds", wall},         {name + "_iterations", report.iterations},
-          {name + "_evaluations", report.evaluations}, {name + "_status", report.status},
+          {name + "_evaluations", report.evaluations}, {name + "_status", to_string(report.status)},
           {"energy", report.energy},         {"valid", report.valid}};
 }
 

@@ -67,6 +67,7 @@ struct RunArgs {
   bool quiet = false;
   bool ascii = false;
   bool memory_check = true;
+  bool quality = true;
   double time_limit = 0;
   int depth = 8, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
@@ -102,7 +103,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   const Domain domain = load_domain(a.domain, a.tetgen);
   const Field field = make_field(a.field, domain);
   Options opt;
-  opt.method = a.method;
+  opt.method = parse_method(a.method);
   opt.seeds = a.seeds;
   opt.threads = a.threads;
   opt.random_seed = a.seed;
@@ -112,7 +113,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   }
   opt.depth = a.depth;
   opt.leaf_seeds = a.leaf_seeds;
-  opt.preprocess = a.preprocess;
+  opt.preprocess = parse_preprocess(a.preprocess);
   opt.min_volume = a.min_volume;
   opt.merge.reoptimise = !a.no_reopt;
   opt.merge.rounds = a.merge_rounds;
@@ -131,6 +132,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.solver.warm_start_tolerance = a.warm_start_tolerance;
   opt.time_limit = a.time_limit;
   opt.check_memory = a.memory_check;
+  opt.quality_report = a.quality;
   opt.solver.descent = a.descent == "steepest" ? Descent::Steepest : Descent::LBFGS;
   // One line rewritten in place on a terminal, plain lines otherwise.
   const bool terminal = ::isatty(::fileno(stderr));
@@ -147,8 +149,8 @@ int run(RunArgs a, const CLI::App& cmd) {
   if (!a.report.empty()) write_text(a.report, report_json(res.report));
   if (!a.seeds_out.empty()) write_points(a.seeds_out, res.seeds);
   const Report& r = res.report;
-  std::printf("%s: %d cells, energy %.17g, volume %.17g of %.17g, %s, %s, %.2f s\n", r.method.c_str(), r.cells,
-              r.energy, r.cells_volume, r.domain_volume, r.valid ? "valid" : "INVALID", r.status.c_str(),
+  std::printf("%s: %d cells, energy %.17g, volume %.17g of %.17g, %s, %s, %.2f s\n", to_string(r.method), r.cells,
+              r.energy, r.cells_volume, r.domain_volume, r.valid ? "valid" : "INVALID", to_string(r.status),
               r.wall_seconds);
   return r.valid ? 0 : 1;
 }
@@ -304,6 +306,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--ascii", ra.ascii, "write the VTU's arrays as text instead of binary");
   run_cmd->add_flag("!--no-memory-check", ra.memory_check,
                     "run even if the estimated peak memory exceeds the memory available");
+  run_cmd->add_flag("!--no-quality", ra.quality,
+                    "skip the quality measures and the per-cell arrays (sooner, in less memory, for large meshes)");
   run_cmd->add_option("--openfoam", ra.openfoam, "an OpenFOAM case directory (constant/polyMesh, system/)");
   run_cmd->add_flag("--openfoam-binary", ra.openfoam_binary, "write the OpenFOAM case in binary format");
   run_cmd->add_option("--report", ra.report, "a JSON report");

@@ -28,7 +28,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
                                      Report& report) {
   const Box box = domain.bounding_box();
   int total = options.seeds;
-  if (options.preprocess == "seeds") {  // IV-D3 (b): fill the box outside the VOI too
+  if (options.preprocess == Preprocess::Seeds) {  // IV-D3 (b): fill the box outside the VOI too
     // With the optimal seed density as the weight (see kdtree.hpp), so that the
     // box outside the VOI is filled as densely as the optimum would fill it.
     const int p = options.solver.p;
@@ -39,7 +39,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   }
   // IV-D3 (a): a density that falls off away from the VOI keeps seeds near it.
   const double spacing = std::cbrt(box.volume() / options.seeds);
-  const Field falloff = options.preprocess == "density" ? density_falloff(field, domain, 2 * spacing) : field;
+  const Field falloff = options.preprocess == Preprocess::Density ? density_falloff(field, domain, 2 * spacing) : field;
   HierarchyOptions h;
   h.split.max_depth = options.depth;
   h.split.leaf_seeds = options.leaf_seeds;
@@ -69,7 +69,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   report.leaf_evaluations = hr.report.leaf_evaluations;
   report.merge_iterations = hr.report.merge_iterations;
   report.merge_evaluations = hr.report.merge_evaluations;
-  report.status = to_string(hr.report.status);
+  report.status = hr.report.status;
   auto count = [](std::vector<std::pair<std::string, int>>& tally, Termination t) {
     for (auto& [name, n] : tally)
       if (name == to_string(t)) return void(++n);
@@ -90,10 +90,6 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
 }  // namespace
 
 void Options::validate() const {
-  if (method != "exact" && method != "hierarchical")
-    throw InputError("unknown method '" + method + "' (expected exact or hierarchical)");
-  if (preprocess != "seeds" && preprocess != "density" && preprocess != "none")
-    throw InputError("unknown preprocessing '" + preprocess + "' (expected seeds, density or none)");
   if (!(min_volume >= 0) || min_volume >= 1) throw InputError("min volume must be in [0, 1)");
   if (!(clean.sliver_face >= 0 && clean.sliver_face <= 0.5))
     throw InputError("the sliver face threshold must be in [0, 0.5]");
@@ -144,7 +140,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   const Region region = Region::voi(domain);
   Options timed = options;
-  if (options.on_progress && options.method == "exact")
+  if (options.on_progress && options.method == Method::Exact)
     timed.solver.on_iteration = [&options](const IterationRecord& r) {
       if (options.solver.on_iteration && !options.solver.on_iteration(r)) return false;
       Progress p;
@@ -159,7 +155,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
 
   Result out;
   SolveResult solved;
-  if (options.method == "exact") {
+  if (options.method == Method::Exact) {
     std::vector<Vec3> seeds = options.initial_seeds.empty()
                                   ? sample_seeds(domain, field, options.seeds, options.random_seed)
                                   : options.initial_seeds;
@@ -175,19 +171,23 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   const MeshCheck check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);
 
   const int cells = out.mesh.cell_count();
-  std::vector<double> seed_id(cells), reg(cells), energy(cells), ratio(cells), grad(cells);
-  for (int c = 0; c < cells; ++c) {
-    const int i = out.mesh.cell_seed[c];
-    seed_id[c] = i;
-    reg[c] = out.mesh.cell_region[c];
-    energy[c] = ev.cell[i].energy;
-    ratio[c] = shape_ratio(ev.cell[i].covariance);
-    grad[c] = ev.gradient[i].norm();
+  std::vector<double> ratio(cells);
+  for (int c = 0; c < cells; ++c) ratio[c] = shape_ratio(ev.cell[out.mesh.cell_seed[c]].covariance);
+  Quality quality;
+  if (options.quality_report) {
+    std::vector<double> seed_id(cells), reg(cells), energy(cells), grad(cells);
+    for (int c = 0; c < cells; ++c) {
+      const int i = out.mesh.cell_seed[c];
+      seed_id[c] = i;
+      reg[c] = out.mesh.cell_region[c];
+      energy[c] = ev.cell[i].energy;
+      grad[c] = ev.gradient[i].norm();
+    }
+    out.cell_data = {{"seed_id", seed_id}, {"region", reg}, {"volume", check.cell_volume},
+                     {"energy", energy}, {"shape_ratio", ratio}, {"grad_norm", grad}};
+    quality = assess_quality(out.mesh, out.seeds);
+    for (CellArray& a : quality.cell_data) out.cell_data.push_back(std::move(a));
   }
-  out.cell_data = {{"seed_id", seed_id}, {"region", reg}, {"volume", check.cell_volume},
-                   {"energy", energy}, {"shape_ratio", ratio}, {"grad_norm", grad}};
-  Quality quality = assess_quality(out.mesh, out.seeds);
-  for (CellArray& a : quality.cell_data) out.cell_data.push_back(std::move(a));
 
   Report& r = out.report;
   r.method = options.method;
@@ -205,8 +205,8 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.valid = check.valid;
   r.iterations = solved.iterations + r.leaf_iterations + r.merge_iterations;
   r.evaluations = solved.evaluations + r.leaf_evaluations + r.merge_evaluations + 1;
-  if (options.method == "exact") {
-    r.status = to_string(solved.status);
+  if (options.method == Method::Exact) {
+    r.status = solved.status;
     r.stages = std::move(solved.stages);
   }
   std::vector<double> all_grad(out.seeds.size());

@@ -12,7 +12,7 @@ nlohmann::json stats(const Statistics& s) {
 
 std::string report_json(const Report& r) {
   nlohmann::json j;
-  j["method"] = r.method;
+  j["method"] = to_string(r.method);
   j["domain"] = r.domain;
   j["field"] = r.field;
   j["seeds"] = r.seeds;
@@ -26,14 +26,14 @@ std::string report_json(const Report& r) {
   j["iterations"] = r.iterations;
   j["evaluations"] = r.evaluations;
   j["threads"] = r.threads;
-  j["status"] = r.status;
+  j["status"] = to_string(r.status);
   j["stages"] = nlohmann::json::array();
   for (const StageSummary& s : r.stages)
     j["stages"].push_back({{"stage", s.stage}, {"p", s.p}, {"status", to_string(s.status)},
                            {"criterion", to_string(s.criterion)}, {"iterations", s.iterations}});
   j["grad_norm"] = stats(r.grad_norm);
   j["shape_ratio"] = stats(r.shape_ratio);
-  if (r.method == "hierarchical") {
+  if (r.method == Method::Hierarchical) {
     j["leaves"] = r.leaves;
     j["merges"] = r.merges;
     j["junction_seeds"] = r.junction_seeds;

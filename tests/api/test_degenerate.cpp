@@ -15,7 +15,7 @@ namespace {
 
 Options quick(int seeds, const std::string& method = "exact") {
   Options opt;
-  opt.method = method;
+  opt.method = parse_method(method);
   opt.seeds = seeds;
   opt.solver.max_iterations = 20;
   opt.solver.lloyd_iterations = 10;

@@ -84,6 +84,25 @@ TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
   CHECK(one.report.energy == two.report.energy);
 }
 
+TEST_CASE("without the quality report, the same mesh with no quality measures and no cell arrays") {
+  const Domain box = make_cube_grid(4);
+  const Field field = make_field("levy", box);
+  Options opt = small_run(4);
+  opt.seeds = 200;
+  opt.solver.max_iterations = 5;
+  const Result full = mesh(box, field, opt);
+  opt.quality_report = false;
+  const Result lean = mesh(box, field, opt);
+  CHECK(lean.report.valid);
+  CHECK(lean.report.energy == full.report.energy);
+  CHECK(lean.mesh.face_points == full.mesh.face_points);
+  CHECK(lean.report.shape_ratio.mean == full.report.shape_ratio.mean);
+  CHECK_FALSE(full.cell_data.empty());
+  CHECK_FALSE(full.report.quality.empty());
+  CHECK(lean.cell_data.empty());
+  CHECK(lean.report.quality.empty());
+}
+
 TEST_CASE("invalid options and fields are rejected at the API boundary") {
   const Domain box = make_cube_grid(2);
   const Field iso = make_field("iso", box);
@@ -96,9 +115,10 @@ TEST_CASE("invalid options and fields are rejected at the API boundary") {
   opt.solver.p = 5;
   CHECK_THROWS_AS(mesh(box, iso, opt), InputError);
   opt.solver.p = 2;
-  opt.method = "magic";
-  CHECK_THROWS_AS(mesh(box, iso, opt), InputError);
-  opt.method = "exact";
+  CHECK_THROWS_WITH(parse_method("magic"), Catch::Matchers::Contains("'magic'"));
+  CHECK_THROWS_AS(parse_preprocess("fill"), InputError);
+  CHECK(parse_method("hierarchical") == Method::Hierarchical);
+  CHECK(parse_preprocess(to_string(Preprocess::Density)) == Preprocess::Density);
   const Field negative("neg", [](const Vec3& y) { return y.x() - 0.5; },
                        [](const Vec3&) -> Mat3 { return Mat3::Identity(); },
                        [](const Vec3&) -> Vec3 { return Vec3::Ones(); });
@@ -123,7 +143,7 @@ TEST_CASE("a field that fails only between the VOI's vertices is caught where th
     for (const char* method : {"exact", "hierarchical"}) {
       INFO(method << ", density " << value);
       Options opt;
-      opt.method = method;
+      opt.method = parse_method(method);
       opt.seeds = 300;
       opt.leaf_seeds = 100;
       opt.depth = 2;

@@ -115,7 +115,7 @@ TEST_CASE("--help documents every option") {
   CHECK(o.code == 0);
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
                           "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "--boundary-skewness",
-                          "--feature-angle", "test5-constant", "BD"})
+                          "--feature-angle", "--no-quality", "test5-constant", "BD"})
     CHECK(o.out.find(opt) != std::string::npos);
 }
 

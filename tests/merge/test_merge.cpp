@@ -42,7 +42,7 @@ std::vector<double> cell_volumes(const Box& box, const std::vector<Vec3>& seeds)
 // A small hierarchical run: N seeds, leaves of about leaf seeds, few iterations.
 Options hierarchical(int seeds, int leaf, int depth, int p) {
   Options opt;
-  opt.method = "hierarchical";
+  opt.method = Method::Hierarchical;
   opt.seeds = seeds;
   opt.leaf_seeds = leaf;
   opt.depth = depth;
@@ -206,7 +206,7 @@ TEST_CASE("hierarchical meshes with each pre-processing tile the torus") {
   const Domain torus = load_domain("torus");
   for (const char* pre : {"density", "none"}) {
     Options opt = hierarchical(400, 150, 2, 2);
-    opt.preprocess = pre;
+    opt.preprocess = parse_preprocess(pre);
     const Result r = mesh(torus, make_field("iso", torus), opt);
     INFO(pre);
     CHECK(r.report.valid);
@@ -221,10 +221,10 @@ TEST_CASE("no seed is lost on the flat box of Fig. 5: every seed keeps its cell"
   Options opt;
   opt.seeds = 1000;
   opt.solver.p = 4;
-  opt.method = "hierarchical";
+  opt.method = Method::Hierarchical;
   opt.depth = 1;
   opt.leaf_seeds = 1;
-  opt.preprocess = "none";
+  opt.preprocess = Preprocess::None;
   const Result r = mesh(flat, make_field("constant", flat), opt);
   CHECK(r.report.removed_seeds == 0);
   CHECK(r.report.cells == 1000);
@@ -235,7 +235,7 @@ TEST_CASE("hierarchical: leaves and merges stop by the convergence tests and are
   const Domain box = load_domain("box");
   const Field field = make_field("constant", box);
   Options opt;
-  opt.method = "hierarchical";
+  opt.method = Method::Hierarchical;
   opt.seeds = 400;
   opt.leaf_seeds = 100;
   opt.depth = 2;
@@ -247,7 +247,7 @@ TEST_CASE("hierarchical: leaves and merges stop by the convergence tests and are
   for (const auto& [status, n] : r.report.merge_status) merges += n, converged += status == "converged" ? n : 0;
   CHECK(leaves == r.report.leaves);
   CHECK(merges == r.report.merges);
-  CHECK(r.report.status == (converged == leaves + merges ? "converged" : r.report.status));
+  CHECK(r.report.status == (converged == leaves + merges ? Termination::Converged : r.report.status));
   // Leaves converge before their caps at the defaults.
   CHECK(r.report.leaf_status.size() == 1);
   CHECK(r.report.leaf_status[0].first == "converged");
@@ -261,7 +261,7 @@ TEST_CASE("a time limit ends either method with status time_limit and a valid me
   const Field field = make_field("radial", box);
   for (const char* method : {"exact", "hierarchical"}) {
     Options opt;
-    opt.method = method;
+    opt.method = parse_method(method);
     opt.seeds = 400;
     opt.leaf_seeds = 100;
     opt.depth = 2;
@@ -269,7 +269,7 @@ TEST_CASE("a time limit ends either method with status time_limit and a valid me
     opt.time_limit = 1e-6;
     const Result r = mesh(box, field, opt);
     INFO(method);
-    CHECK(r.report.status == "time_limit");
+    CHECK(r.report.status == Termination::TimeLimit);
     CHECK(r.report.valid);
   }
 }
@@ -283,7 +283,7 @@ TEST_CASE("both methods report progress, and stop when the callback says so") {
   opt.depth = 3;
   opt.solver.p = 4;
   SECTION("hierarchical: every leaf and merge, in order, with an estimate of the time left") {
-    opt.method = "hierarchical";
+    opt.method = Method::Hierarchical;
     std::vector<HierarchyProgress> seen;
     std::vector<double> remaining;
     opt.on_progress = [&](const Progress& p) {
@@ -307,14 +307,14 @@ TEST_CASE("both methods report progress, and stop when the callback says so") {
       if (k) CHECK(seen[k].seconds >= seen[k - 1].seconds);
     }
     CHECK(remaining.back() == Approx(0).margin(1e-9));
-    CHECK(r.report.status == "converged");
+    CHECK(r.report.status == Termination::Converged);
   }
   SECTION("hierarchical: stopped after the first leaf") {
-    opt.method = "hierarchical";
+    opt.method = Method::Hierarchical;
     int calls = 0;
     opt.on_progress = [&](const Progress&) { return ++calls < 1; };
     const Result r = mesh(box, field, opt);
-    CHECK(r.report.status == "stopped");
+    CHECK(r.report.status == Termination::Stopped);
     CHECK(r.report.valid);
     CHECK(calls < r.report.leaves + r.report.merges);
   }
@@ -328,7 +328,7 @@ TEST_CASE("both methods report progress, and stop when the callback says so") {
     };
     const Result r = mesh(box, field, opt);
     CHECK(calls == 5);
-    CHECK(r.report.status == "stopped");
+    CHECK(r.report.status == Termination::Stopped);
     CHECK(r.report.valid);
   }
 }

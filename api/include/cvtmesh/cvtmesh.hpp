@@ -27,6 +27,24 @@
 
 namespace cvtmesh {
 
+/// How the seeds are optimised.
+enum class Method {
+  Exact,         ///< the restricted diagram in the VOI at every step
+  Hierarchical,  ///< kd-tree leaves and merges over the bounding box, one final clip (IV-D)
+};
+/// Hierarchical method: what fills the bounding box B around the VOI (IV-D3).
+enum class Preprocess {
+  Seeds,    ///< floor(N int_B rho / int_VOI rho) seeds fill B
+  Density,  ///< N seeds, rho falling off away from the VOI
+  None,     ///< N seeds
+};
+const char* to_string(Method m);
+const char* to_string(Preprocess p);
+/// "exact" or "hierarchical"; InputError naming the text otherwise.
+Method parse_method(const std::string& text);
+/// "seeds", "density" or "none"; InputError naming the text otherwise.
+Preprocess parse_preprocess(const std::string& text);
+
 /// What a long run reports as it goes (Options::on_progress).
 struct Progress {
   double seconds = 0;             ///< since the optimisation started
@@ -37,9 +55,7 @@ struct Progress {
 };
 
 struct Options {
-  /// "exact": the restricted diagram in the VOI at every step;
-  /// "hierarchical": kd-tree leaves and merges over the bounding box, one final clip.
-  std::string method = "exact";
+  Method method = Method::Exact;
   int seeds = 1000;               ///< number of seeds N
   int threads = 0;                ///< 0 = all cores
   std::uint64_t random_seed = 1;  ///< fixed default: the same input gives the same mesh
@@ -51,9 +67,7 @@ struct Options {
   // Hierarchical method only:
   int depth = 8;                  ///< kd-tree depth limit
   int leaf_seeds = 1000;          ///< about this many seeds per leaf
-  /// "seeds": floor(N int_B rho / int_VOI rho) seeds fill the bounding box B;
-  /// "density": N seeds, rho falling off away from the VOI; "none": N seeds.
-  std::string preprocess = "seeds";
+  Preprocess preprocess = Preprocess::Seeds;
   double min_volume = 0.1;        ///< drop seeds whose clipped cell keeps less than this of its box cell
   MergeOptions merge;             ///< junction re-optimisation
   /// Both methods: welding of the sliver faces and tiny edges clipping leaves.
@@ -73,6 +87,10 @@ struct Options {
   /// Refuse up front (InputError, with the estimate) a run whose estimated
   /// peak memory exceeds the machine's available memory.
   bool check_memory = true;
+  /// The finite-volume quality measures (Report::quality) and the per-cell
+  /// arrays (Result::cell_data). Off, a large mesh is finished sooner and in
+  /// less memory; the report keeps the energy, gradient and shape statistics.
+  bool quality_report = true;
   /// Throws InputError naming the first invalid option.
   void validate() const;
 };
@@ -84,7 +102,7 @@ struct Statistics {
 };
 
 struct Report {
-  std::string method;
+  Method method = Method::Exact;
   std::string domain, field;
   int seeds = 0, cells = 0, p = 2, threads = 0;
   double energy = 0;
@@ -94,9 +112,9 @@ struct Report {
   bool valid = false;  ///< the mesh tiles the VOI and every cell is closed
   double wall_seconds = 0;
   int iterations = 0, evaluations = 0;  ///< hierarchical: summed over leaves and merges
-  /// converged, max_iterations, line_search_failed, stopped. Hierarchical:
-  /// converged when every leaf and merge converged, else the first other status.
-  std::string status;
+  /// Hierarchical: converged when every leaf and merge converged, else the
+  /// first other status.
+  Termination status = Termination::Converged;
   std::vector<StageSummary> stages;  ///< exact method: how each stage ended
   Statistics grad_norm, shape_ratio;
   std::vector<IterationRecord> history;
