@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cases.hpp"
@@ -84,6 +85,16 @@ struct EnergyArgs {
   int p = 2, threads = 0;
 };
 
+// An output whose directory is missing or not writable is refused before the
+// run, not after it.
+void check_writable(const std::string& path, const char* option) {
+  if (path.empty()) return;
+  const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(parent) || ::access(parent.c_str(), W_OK) != 0)
+    throw InputError(std::string(option) + " " + path + ": the directory " + parent.string() +
+                     " does not exist or is not writable");
+}
+
 void write_text(const std::string& path, const std::string& text) {
   AtomicFile f(path);
   f.stream() << text;
@@ -100,6 +111,10 @@ int run(RunArgs a, const CLI::App& cmd) {
   }
   if (a.descent != "lbfgs" && a.descent != "steepest")
     throw InputError("--descent must be lbfgs or steepest (got '" + a.descent + "')");
+  check_writable(a.out, "--out");
+  check_writable(a.report, "--report");
+  check_writable(a.seeds_out, "--seeds-out");
+  check_writable(a.openfoam, "--openfoam");
   const Domain domain = load_domain(a.domain, a.tetgen);
   const Field field = make_field(a.field, domain);
   Options opt;
@@ -160,11 +175,7 @@ int energy(const EnergyArgs& a) {
   const Field field = make_field(a.field, domain);
   SolverOptions check;
   check.p = a.p;
-  try {
-    check.validate();
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  check.validate();
   validate_field(field, domain, a.p);
   const std::vector<Vec3> seeds = read_points(a.seeds_in);
   const ThreadLimit limit(a.threads);

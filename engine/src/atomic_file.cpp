@@ -1,4 +1,5 @@
 #include "cvtmesh/engine/atomic_file.hpp"
+#include "cvtmesh/engine/error.hpp"
 
 #include <cstdio>
 #include <stdexcept>
@@ -9,7 +10,7 @@ namespace cvtmesh {
 AtomicFile::AtomicFile(std::string path)
     : path_(std::move(path)), tmp_(path_ + ".tmp" + std::to_string(::getpid())) {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error(path_ + ": cannot write (temporary file " + tmp_ + ")");
+  if (!out_) throw InputError(path_ + ": cannot write (temporary file " + tmp_ + ")");
 }
 
 AtomicFile::~AtomicFile() {
@@ -26,7 +27,7 @@ void AtomicFile::commit() {
   if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     std::remove(tmp_.c_str());
     done_ = true;
-    throw std::runtime_error(path_ + ": writing failed");
+    throw InputError(path_ + ": writing failed");
   }
   done_ = true;
 }

@@ -1,4 +1,5 @@
 #include "cvtmesh/engine/energy.hpp"
+#include "cvtmesh/engine/error.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -239,7 +240,7 @@ LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivative
       derivatives_(derivatives),
       moments_(moments),
       volume_rule_(grundmann_moeller(3, p + margin)) {
-  if (p < 2 || p % 2) throw std::invalid_argument("the power p must be even and >= 2");
+  if (p < 2 || p % 2) throw InputError("the power p must be even and >= 2");
   if (!field.varies() && p == 2) {
     const Mat3 M = field.sample(Vec3::Zero(), p).M;
     const Mat3 S = M.transpose() * M;

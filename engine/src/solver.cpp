@@ -1,4 +1,5 @@
 #include "cvtmesh/engine/solver.hpp"
+#include "cvtmesh/engine/error.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -30,20 +31,20 @@ const char* to_string(Criterion c) {
 }
 
 void SolverOptions::validate() const {
-  if (p < 2 || p % 2) throw std::invalid_argument("p must be an even integer >= 2 (got " + std::to_string(p) + ")");
-  if (p > 32) throw std::invalid_argument("p must be at most 32 (got " + std::to_string(p) + ")");
-  if (lloyd_iterations < 0) throw std::invalid_argument("lloyd iterations must be >= 0");
-  if (max_iterations < 0) throw std::invalid_argument("max iterations must be >= 0");
-  if (!(tolerance > 0) || !std::isfinite(tolerance)) throw std::invalid_argument("tolerance must be positive");
+  if (p < 2 || p % 2) throw InputError("p must be an even integer >= 2 (got " + std::to_string(p) + ")");
+  if (p > 32) throw InputError("p must be at most 32 (got " + std::to_string(p) + ")");
+  if (lloyd_iterations < 0) throw InputError("lloyd iterations must be >= 0");
+  if (max_iterations < 0) throw InputError("max iterations must be >= 0");
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) throw InputError("tolerance must be positive");
   if (!(energy_tolerance >= 0) || !std::isfinite(energy_tolerance))
-    throw std::invalid_argument("energy tolerance must be >= 0");
+    throw InputError("energy tolerance must be >= 0");
   if (!(warm_start_tolerance >= 0) || !std::isfinite(warm_start_tolerance))
-    throw std::invalid_argument("warm-start energy tolerance must be >= 0");
+    throw InputError("warm-start energy tolerance must be >= 0");
   if (!(gradient_tolerance >= 0) || !std::isfinite(gradient_tolerance))
-    throw std::invalid_argument("gradient tolerance must be >= 0");
-  if (window < 1) throw std::invalid_argument("the energy window must be >= 1 iteration");
-  if (memory < 1) throw std::invalid_argument("L-BFGS memory must be >= 1");
-  if (cubature_margin < 0 || cubature_margin > 8) throw std::invalid_argument("cubature margin must be in 0..8");
+    throw InputError("gradient tolerance must be >= 0");
+  if (window < 1) throw InputError("the energy window must be >= 1 iteration");
+  if (memory < 1) throw InputError("L-BFGS memory must be >= 1");
+  if (cubature_margin < 0 || cubature_margin > 8) throw InputError("cubature margin must be in 0..8");
 }
 
 SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field& field,

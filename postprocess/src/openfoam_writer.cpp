@@ -1,4 +1,5 @@
 #include "cvtmesh/postprocess/openfoam_writer.hpp"
+#include "cvtmesh/engine/error.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -41,14 +42,14 @@ struct Writer {
 
 std::ofstream open(const fs::path& path) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  if (!out) throw InputError(path.string() + ": cannot write");
   out.precision(17);
   return out;
 }
 
 void close(std::ofstream& out, const fs::path& path) {
   out.flush();
-  if (!out) throw std::runtime_error(path.string() + ": writing failed");
+  if (!out) throw InputError(path.string() + ": writing failed");
 }
 
 void write_system(const fs::path& system) {
@@ -91,7 +92,7 @@ void write_openfoam(const std::string& dir, const PolyMesh& mesh, bool binary) {
   const fs::path tmp = target.string() + ".tmp" + std::to_string(::getpid());
   std::error_code ec;
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec)) throw std::runtime_error(dir + ": the directory " + parent.string() + " does not exist");
+  if (!fs::is_directory(parent, ec)) throw InputError(dir + ": the directory " + parent.string() + " does not exist");
   fs::remove_all(tmp, ec);
   try {
     const fs::path poly = tmp / "constant" / "polyMesh";
@@ -189,7 +190,7 @@ void write_openfoam(const std::string& dir, const PolyMesh& mesh, bool binary) {
     fs::remove_all(old, ec);
   } catch (const fs::filesystem_error& e) {
     fs::remove_all(tmp, ec);
-    throw std::runtime_error(dir + ": " + e.what());
+    throw InputError(dir + ": " + e.what());
   } catch (...) {
     fs::remove_all(tmp, ec);
     throw;

@@ -108,6 +108,9 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
   check_rejected("--boundary-skewness 2 --feature-angle 95", "feature angle");
   check_rejected("--boundary-skewness 2 --sliver-face 0.01", "cannot be combined");
   check_rejected("--seeds-in " + write_file("bad.xyz", "0 0 0\n1 x 2\n"), "bad.xyz:2");
+  // Outputs that cannot be written are refused before the run.
+  check_rejected("--report /nonexistent-dir/r.json", "--report /nonexistent-dir/r.json: the directory");
+  check_rejected("--openfoam /nonexistent-dir/case", "does not exist or is not writable");
 }
 
 TEST_CASE("--help documents every option") {

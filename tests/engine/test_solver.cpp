@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/engine/solver.hpp"
@@ -91,12 +92,12 @@ TEST_CASE("a progress callback returning false stops the solve at that iteration
 TEST_CASE("invalid solver options are rejected") {
   SolverOptions opt;
   opt.p = 3;
-  CHECK_THROWS_AS(opt.validate(), std::invalid_argument);
+  CHECK_THROWS_AS(opt.validate(), InputError);
   opt.p = 0;
-  CHECK_THROWS_AS(opt.validate(), std::invalid_argument);
+  CHECK_THROWS_AS(opt.validate(), InputError);
   opt.p = 4;
   opt.tolerance = -1;
-  CHECK_THROWS_AS(opt.validate(), std::invalid_argument);
+  CHECK_THROWS_AS(opt.validate(), InputError);
 }
 
 TEST_CASE("a stage stops at the first convergence test that holds, and says which") {

@@ -316,7 +316,13 @@ TEST_CASE("both methods report progress, and stop when the callback says so") {
     const Result r = mesh(box, field, opt);
     CHECK(r.report.status == Termination::Stopped);
     CHECK(r.report.valid);
-    CHECK(calls < r.report.leaves + r.report.merges);
+    // The leaves running when the stop came, or not started by then, and the
+    // merges after it end stopped (how many depends on the threads).
+    int stopped = 0;
+    for (const auto& tally : {r.report.leaf_status, r.report.merge_status})
+      for (const auto& [status, n] : tally)
+        if (status == "stopped") stopped += n;
+    CHECK(stopped >= r.report.merges);
   }
   SECTION("exact: every accepted iteration; stopped at the fifth") {
     int calls = 0;

@@ -86,7 +86,7 @@ TEST_CASE("the VTU writer writes whole files with one value per cell") {
   CHECK(text.find("NumberOfCells=\"" + std::to_string(mesh.cell_count()) + "\"") != std::string::npos);
   CHECK(text.find("faceoffsets") != std::string::npos);
   CHECK_THROWS(write_vtu(path, mesh, {{"bad", {1.0}}}));
-  CHECK_THROWS(write_vtu("/nonexistent-dir/x.vtu", mesh, {}));
+  CHECK_THROWS_AS(write_vtu("/nonexistent-dir/x.vtu", mesh, {}), InputError);
 }
 
 TEST_CASE("binary and ASCII VTU files read back to the same grid, binary bit for bit") {
@@ -154,5 +154,5 @@ TEST_CASE("the OpenFOAM case lists internal faces first, upper-triangular, owner
   // Writing again replaces the case whole.
   write_openfoam(dir, mesh);
   CHECK(read_labels(dir + "/constant/polyMesh/owner").size() == owner.size());
-  CHECK_THROWS(write_openfoam("/nonexistent-dir/case", mesh));
+  CHECK_THROWS_AS(write_openfoam("/nonexistent-dir/case", mesh), InputError);
 }

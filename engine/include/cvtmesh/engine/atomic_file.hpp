@@ -12,7 +12,7 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   std::ofstream& stream() { return out_; }
-  void commit();  ///< flushes, checks, renames; throws std::runtime_error on failure
+  void commit();  ///< flushes, checks, renames; throws InputError naming the path on failure
 
  private:
   std::string path_, tmp_;

@@ -57,7 +57,7 @@ struct SolverOptions {
   /// If set, the solve ends after the first iteration past it (status
   /// TimeLimit), with the seeds of that iteration.
   std::optional<std::chrono::steady_clock::time_point> deadline;
-  /// Throws std::invalid_argument naming the first invalid option.
+  /// Throws InputError naming the first invalid option.
   void validate() const;
 };
 
