@@ -26,7 +26,7 @@ std::optional<double> seconds_to(const Report& r, double pipeline_seconds, doubl
   if (r.history.empty()) return std::nullopt;
   const double outside = pipeline_seconds - r.history.back().seconds;  // sampling, final mesh
   for (const IterationRecord& h : r.history)
-    if (h.stage == "descent" && h.p == r.p && h.energy <= target) return outside + h.seconds;
+    if (h.stage == Stage::Descent && h.p == r.p && h.energy <= target) return outside + h.seconds;
   return std::nullopt;
 }
 

@@ -43,7 +43,7 @@ void stop_on_interrupt() {
 void print_progress(const Progress& pr, bool terminal) {
   char line[200] = "";
   if (const IterationRecord* r = pr.iteration) {
-    std::snprintf(line, sizeof line, "%-7s p=%-2d iter %4d  energy %.10e  |grad| %.3e  %.2fs", r->stage.c_str(), r->p,
+    std::snprintf(line, sizeof line, "%-7s p=%-2d iter %4d  energy %.10e  |grad| %.3e  %.2fs", to_string(r->stage), r->p,
                   r->iteration, r->energy, r->grad_norm, r->seconds);
   } else if (const HierarchyProgress* h = pr.hierarchy) {
     char left[32] = "";

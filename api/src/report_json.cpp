@@ -29,7 +29,7 @@ std::string report_json(const Report& r) {
   j["status"] = to_string(r.status);
   j["stages"] = nlohmann::json::array();
   for (const StageSummary& s : r.stages)
-    j["stages"].push_back({{"stage", s.stage}, {"p", s.p}, {"status", to_string(s.status)},
+    j["stages"].push_back({{"stage", to_string(s.stage)}, {"p", s.p}, {"status", to_string(s.status)},
                            {"criterion", to_string(s.criterion)}, {"iterations", s.iterations}});
   j["grad_norm"] = stats(r.grad_norm);
   j["shape_ratio"] = stats(r.shape_ratio);
@@ -54,7 +54,7 @@ std::string report_json(const Report& r) {
                    {"max_shift", r.cleaning.max_shift}};
   j["history"] = nlohmann::json::array();
   for (const auto& h : r.history)
-    j["history"].push_back({{"seconds", h.seconds}, {"energy", h.energy}, {"stage", h.stage}, {"p", h.p}});
+    j["history"].push_back({{"seconds", h.seconds}, {"energy", h.energy}, {"stage", to_string(h.stage)}, {"p", h.p}});
   return j.dump(2) + "\n";
 }
 

@@ -284,7 +284,7 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
     }
     ++result.iterations;
     const double disp = max_block_norm(step);
-    if (!record({"descent", p, it, 0, ev.energy, gradient_norm(g), disp})) {
+    if (!record({Stage::Descent, p, it, 0, ev.energy, gradient_norm(g), disp})) {
       result.status = Termination::Stopped;
       break;
     }
@@ -324,7 +324,7 @@ StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& f
       seeds[i] = target;
     }
     ++result.iterations;
-    if (!record({"lloyd", 2, it, 0, ev.energy, std::sqrt(grad2), disp})) {
+    if (!record({Stage::Lloyd, 2, it, 0, ev.energy, std::sqrt(grad2), disp})) {
       result.status = Termination::Stopped;
       break;
     }

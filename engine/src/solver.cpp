@@ -20,6 +20,8 @@ const char* to_string(Termination t) {
   return "unknown";
 }
 
+const char* to_string(Stage s) { return s == Stage::Lloyd ? "lloyd" : "descent"; }
+
 const char* to_string(Criterion c) {
   switch (c) {
     case Criterion::None: return "none";
@@ -64,12 +66,12 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   const double step_tol = options.tolerance * h;
 
   bool settled = false;  // a descent stage ended otherwise than converged
-  auto add = [&](const char* stage, int p, StageResult s) {
+  auto add = [&](Stage stage, int p, StageResult s) {
     if (timed_out && s.status == Termination::Stopped) s.status = Termination::TimeLimit;
     result.iterations += s.iterations;
     result.evaluations += s.evaluations;
     result.stages.push_back({stage, p, s.status, s.criterion, s.iterations});
-    const bool descent = std::string(stage) == "descent";
+    const bool descent = stage == Stage::Descent;
     const bool stopped = s.status == Termination::Stopped || s.status == Termination::TimeLimit;
     if (!settled && (descent || stopped) && s.status != Termination::Converged) {
       result.status = s.status;
@@ -78,11 +80,11 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   };
   SolverOptions warm = options;
   warm.energy_tolerance = options.warm_start_tolerance;
-  if (options.lloyd_iterations > 0) add("lloyd", 2, lloyd(seeds, region, field, warm, step_tol, record));
+  if (options.lloyd_iterations > 0) add(Stage::Lloyd, 2, lloyd(seeds, region, field, warm, step_tol, record));
   auto halted = [&] { return result.status == Termination::Stopped || result.status == Termination::TimeLimit; };
   for (int p = options.progressive ? 2 : options.p; p <= options.p && !halted(); p += 2) {
     const LpEnergy energy(field, p, options.cubature_margin, Derivatives::Total);
-    add("descent", p, descend(seeds, full_objective(region, energy), region.box, p, p < options.p ? warm : options,
+    add(Stage::Descent, p, descend(seeds, full_objective(region, energy), region.box, p, p < options.p ? warm : options,
                               step_tol, record));
   }
   result.seeds = std::move(seeds);

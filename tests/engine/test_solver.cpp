@@ -13,7 +13,7 @@ namespace {
 void check_monotone(const std::vector<IterationRecord>& h) {
   for (std::size_t k = 1; k < h.size(); ++k)
     if (h[k].stage == h[k - 1].stage && h[k].p == h[k - 1].p) {
-      INFO("iteration " << k << " (" << h[k].stage << ", p = " << h[k].p << ")");
+      INFO("iteration " << k << " (" << to_string(h[k].stage) << ", p = " << h[k].p << ")");
       CHECK(h[k].energy <= h[k - 1].energy * (1 + 1e-12));
     }
 }
@@ -32,8 +32,8 @@ TEST_CASE("Lloyd then L-BFGS decrease the energy monotonically, p raised progres
   check_monotone(r.history);
   bool saw_p2 = false, saw_p4 = false;
   for (const auto& h : r.history) {
-    saw_p2 |= h.stage == "descent" && h.p == 2;
-    saw_p4 |= h.stage == "descent" && h.p == 4;
+    saw_p2 |= h.stage == Stage::Descent && h.p == 2;
+    saw_p4 |= h.stage == Stage::Descent && h.p == 4;
   }
   CHECK(saw_p2);
   CHECK(saw_p4);
@@ -79,11 +79,11 @@ TEST_CASE("a progress callback returning false stops the solve at that iteration
     CHECK(optimise(start, region, field, three).seeds == r.seeds);
   }
   SECTION("during the p = 2 descent: p is not raised further") {
-    opt.on_iteration = [](const IterationRecord& rec) { return !(rec.stage == "descent" && rec.iteration == 2); };
+    opt.on_iteration = [](const IterationRecord& rec) { return !(rec.stage == Stage::Descent && rec.iteration == 2); };
     const SolveResult r = optimise(start, region, field, opt);
     CHECK(r.status == Termination::Stopped);
     REQUIRE(!r.history.empty());
-    CHECK(r.history.back().stage == "descent");
+    CHECK(r.history.back().stage == Stage::Descent);
     CHECK(r.history.back().p == 2);
     CHECK(r.history.back().iteration == 2);
   }
@@ -147,7 +147,7 @@ TEST_CASE("at the defaults every descent stage converges before its cap") {
     INFO(spec);
     CHECK(r.status == Termination::Converged);
     REQUIRE(r.stages.size() == 3);  // Lloyd, p = 2, p = 4
-    CHECK(r.stages[0].stage == "lloyd");  // a warm start: it may use its whole budget
+    CHECK(r.stages[0].stage == Stage::Lloyd);  // a warm start: it may use its whole budget
     for (std::size_t k = 1; k < r.stages.size(); ++k) {
       CHECK(r.stages[k].status == Termination::Converged);
       CHECK(r.stages[k].criterion != Criterion::None);

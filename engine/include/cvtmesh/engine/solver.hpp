@@ -19,10 +19,13 @@ const char* to_string(Termination t);
 /// Which test ended a converged stage.
 enum class Criterion { None, Energy, Gradient, Displacement };
 const char* to_string(Criterion c);
+/// The optimisation stages: Lloyd rounds, then one descent per p.
+enum class Stage { Lloyd, Descent };
+const char* to_string(Stage s);
 
 /// One accepted iteration.
 struct IterationRecord {
-  std::string stage;  ///< "lloyd" or "descent"
+  Stage stage = Stage::Descent;
   int p = 2;
   int iteration = 0;  ///< within the stage
   double seconds = 0; ///< since the solve started
@@ -63,7 +66,7 @@ struct SolverOptions {
 
 /// How one stage ended.
 struct StageSummary {
-  std::string stage;  ///< "lloyd" or "descent"
+  Stage stage = Stage::Descent;
   int p = 2;
   Termination status = Termination::Converged;
   Criterion criterion = Criterion::None;  ///< for a converged stage
