@@ -47,12 +47,12 @@ nlohmann::json depths(const Args& args) {
   auto run = [&](const std::string& method, int depth, int threads) {
     Options o = opt;
     o.method = parse_method(method);
-    o.depth = depth;
+    o.hierarchical.depth = depth;
     o.threads = threads;
     if (method == "hierarchical") {
       if (args.hier_max_iter >= 0) o.solver.max_iterations = args.hier_max_iter;
       if (args.hier_lloyd_iter >= 0) o.solver.lloyd_iterations = args.hier_lloyd_iter;
-      if (args.hier_merge_iter >= 0) o.merge.max_iterations = args.hier_merge_iter;
+      if (args.hier_merge_iter >= 0) o.hierarchical.merge.max_iterations = args.hier_merge_iter;
     }
     Result res;
     const double s = seconds([&] { res = mesh(domain, field, o); });

@@ -32,12 +32,12 @@ nlohmann::json flatbox(const Args& args) {
   opt.seeds = n;
   opt.solver.p = p;
   opt.method = Method::Hierarchical;
-  opt.depth = 1;
-  opt.leaf_seeds = 1;
-  opt.preprocess = Preprocess::None;
-  opt.merge.reoptimise = false;
+  opt.hierarchical.depth = 1;
+  opt.hierarchical.leaf_seeds = 1;
+  opt.hierarchical.preprocess = Preprocess::None;
+  opt.hierarchical.merge.reoptimise = false;
   const Result before = mesh(box, field, opt);
-  opt.merge.reoptimise = true;
+  opt.hierarchical.merge.reoptimise = true;
   double hier_seconds = 0;
   Result after;
   hier_seconds = seconds([&] { after = mesh(box, field, opt); });

@@ -126,13 +126,13 @@ int run(RunArgs a, const CLI::App& cmd) {
     opt.initial_seeds = read_points(a.seeds_in);
     opt.seeds = static_cast<int>(opt.initial_seeds.size());
   }
-  opt.depth = a.depth;
-  opt.leaf_seeds = a.leaf_seeds;
-  opt.preprocess = parse_preprocess(a.preprocess);
-  opt.min_volume = a.min_volume;
-  opt.merge.reoptimise = !a.no_reopt;
-  opt.merge.rounds = a.merge_rounds;
-  opt.merge.max_iterations = a.merge_iter;
+  opt.hierarchical.depth = a.depth;
+  opt.hierarchical.leaf_seeds = a.leaf_seeds;
+  opt.hierarchical.preprocess = parse_preprocess(a.preprocess);
+  opt.hierarchical.min_volume = a.min_volume;
+  opt.hierarchical.merge.reoptimise = !a.no_reopt;
+  opt.hierarchical.merge.rounds = a.merge_rounds;
+  opt.hierarchical.merge.max_iterations = a.merge_iter;
   opt.clean.sliver_face = a.sliver_face;
   opt.clean.tiny_edge = a.tiny_edge;
   opt.clean.max_shift = a.max_shift;

@@ -26,7 +26,7 @@ std::string gib(double bytes) {
 
 std::uint64_t estimated_peak_bytes(const Domain& domain, const Options& options) {
   double seeds = options.initial_seeds.empty() ? options.seeds : static_cast<double>(options.initial_seeds.size());
-  if (options.method == Method::Hierarchical && options.preprocess == Preprocess::Seeds)  // the box around the VOI is filled too
+  if (options.method == Method::Hierarchical && options.hierarchical.preprocess == Preprocess::Seeds)  // the box around the VOI is filled too
     seeds *= domain.bounding_box().volume() / domain.volume();
   return static_cast<std::uint64_t>(base_bytes + bytes_per_seed * seeds +
                                     bytes_per_tet * static_cast<double>(domain.tets().size()));

@@ -28,7 +28,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
                                      Report& report) {
   const Box box = domain.bounding_box();
   int total = options.seeds;
-  if (options.preprocess == Preprocess::Seeds) {  // IV-D3 (b): fill the box outside the VOI too
+  if (options.hierarchical.preprocess == Preprocess::Seeds) {  // IV-D3 (b): fill the box outside the VOI too
     // With the optimal seed density as the weight (see kdtree.hpp), so that the
     // box outside the VOI is filled as densely as the optimum would fill it.
     const int p = options.solver.p;
@@ -39,14 +39,14 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   }
   // IV-D3 (a): a density that falls off away from the VOI keeps seeds near it.
   const double spacing = std::cbrt(box.volume() / options.seeds);
-  const Field falloff = options.preprocess == Preprocess::Density ? density_falloff(field, domain, 2 * spacing) : field;
+  const Field falloff = options.hierarchical.preprocess == Preprocess::Density ? density_falloff(field, domain, 2 * spacing) : field;
   HierarchyOptions h;
-  h.split.max_depth = options.depth;
-  h.split.leaf_seeds = options.leaf_seeds;
+  h.split.max_depth = options.hierarchical.depth;
+  h.split.leaf_seeds = options.hierarchical.leaf_seeds;
   h.split.seed = options.random_seed;
   h.split.p = options.solver.p;
   h.solver = options.solver;
-  h.merge = options.merge;
+  h.merge = options.hierarchical.merge;
   h.seed = options.random_seed;
   if (options.on_progress)
     h.on_progress = [&options](const HierarchyProgress& hp) {
@@ -59,7 +59,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
     };
   const HierarchyResult hr = optimise_hierarchy(box, falloff, total, h);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Vec3> kept = drop_low_volume_seeds(domain, box, hr.seeds, options.min_volume, report.removed_seeds);
+  std::vector<Vec3> kept = drop_low_volume_seeds(domain, box, hr.seeds, options.hierarchical.min_volume, report.removed_seeds);
   const double post = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.bounding_box_seeds = total;
   report.leaves = hr.report.leaves;
@@ -90,7 +90,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
 }  // namespace
 
 void Options::validate() const {
-  if (!(min_volume >= 0) || min_volume >= 1) throw InputError("min volume must be in [0, 1)");
+  if (!(hierarchical.min_volume >= 0) || hierarchical.min_volume >= 1) throw InputError("min volume must be in [0, 1)");
   if (!(clean.sliver_face >= 0 && clean.sliver_face <= 0.5))
     throw InputError("the sliver face threshold must be in [0, 0.5]");
   if (!(clean.tiny_edge >= 0 && clean.tiny_edge <= 0.5)) throw InputError("the tiny edge threshold must be in [0, 0.5]");
@@ -99,10 +99,10 @@ void Options::validate() const {
   if (boundary.max_skewness > 0 && (clean.sliver_face > 0 || clean.tiny_edge > 0))
     throw InputError("welding keeps points on planar boundary facets: it cannot be combined with merging boundary faces");
   SplitOptions split;
-  split.max_depth = depth;
-  split.leaf_seeds = leaf_seeds;
+  split.max_depth = hierarchical.depth;
+  split.leaf_seeds = hierarchical.leaf_seeds;
   split.validate();
-  merge.validate();
+  hierarchical.merge.validate();
   if (seeds < 1) throw InputError("the number of seeds must be at least 1 (got " + std::to_string(seeds) + ")");
   if (seeds > 50000000) throw InputError("the number of seeds " + std::to_string(seeds) + " exceeds 50,000,000");
   if (threads < 0) throw InputError("threads must be >= 0");

@@ -19,8 +19,8 @@ Options quick(int seeds, const std::string& method = "exact") {
   opt.seeds = seeds;
   opt.solver.max_iterations = 20;
   opt.solver.lloyd_iterations = 10;
-  opt.leaf_seeds = std::max(1, seeds / 4);
-  opt.depth = 2;
+  opt.hierarchical.leaf_seeds = std::max(1, seeds / 4);
+  opt.hierarchical.depth = 2;
   return opt;
 }
 

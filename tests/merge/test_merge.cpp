@@ -44,12 +44,12 @@ Options hierarchical(int seeds, int leaf, int depth, int p) {
   Options opt;
   opt.method = Method::Hierarchical;
   opt.seeds = seeds;
-  opt.leaf_seeds = leaf;
-  opt.depth = depth;
+  opt.hierarchical.leaf_seeds = leaf;
+  opt.hierarchical.depth = depth;
   opt.solver.p = p;
   opt.solver.max_iterations = 8;
   opt.solver.lloyd_iterations = 5;
-  opt.merge.max_iterations = 8;
+  opt.hierarchical.merge.max_iterations = 8;
   return opt;
 }
 
@@ -168,7 +168,7 @@ TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
   CHECK(r.leaf_iterations <= leaf_cap);
   CHECK(r.leaf_evaluations >= r.leaf_iterations);
   CHECK(r.merge_iterations > 0);
-  CHECK(r.merge_iterations <= 3 * opt.merge.max_iterations);
+  CHECK(r.merge_iterations <= 3 * opt.hierarchical.merge.max_iterations);
   CHECK(r.merge_evaluations > r.merge_iterations);
   CHECK(r.iterations == r.leaf_iterations + r.merge_iterations);
   CHECK(r.evaluations == r.leaf_evaluations + r.merge_evaluations + 1);
@@ -206,7 +206,7 @@ TEST_CASE("hierarchical meshes with each pre-processing tile the torus") {
   const Domain torus = load_domain("torus");
   for (const char* pre : {"density", "none"}) {
     Options opt = hierarchical(400, 150, 2, 2);
-    opt.preprocess = parse_preprocess(pre);
+    opt.hierarchical.preprocess = parse_preprocess(pre);
     const Result r = mesh(torus, make_field("iso", torus), opt);
     INFO(pre);
     CHECK(r.report.valid);
@@ -222,9 +222,9 @@ TEST_CASE("no seed is lost on the flat box of Fig. 5: every seed keeps its cell"
   opt.seeds = 1000;
   opt.solver.p = 4;
   opt.method = Method::Hierarchical;
-  opt.depth = 1;
-  opt.leaf_seeds = 1;
-  opt.preprocess = Preprocess::None;
+  opt.hierarchical.depth = 1;
+  opt.hierarchical.leaf_seeds = 1;
+  opt.hierarchical.preprocess = Preprocess::None;
   const Result r = mesh(flat, make_field("constant", flat), opt);
   CHECK(r.report.removed_seeds == 0);
   CHECK(r.report.cells == 1000);
@@ -237,8 +237,8 @@ TEST_CASE("hierarchical: leaves and merges stop by the convergence tests and are
   Options opt;
   opt.method = Method::Hierarchical;
   opt.seeds = 400;
-  opt.leaf_seeds = 100;
-  opt.depth = 2;
+  opt.hierarchical.leaf_seeds = 100;
+  opt.hierarchical.depth = 2;
   opt.solver.p = 4;
   const Result r = mesh(box, field, opt);
   CHECK(r.report.valid);
@@ -263,8 +263,8 @@ TEST_CASE("a time limit ends either method with status time_limit and a valid me
     Options opt;
     opt.method = parse_method(method);
     opt.seeds = 400;
-    opt.leaf_seeds = 100;
-    opt.depth = 2;
+    opt.hierarchical.leaf_seeds = 100;
+    opt.hierarchical.depth = 2;
     opt.solver.p = 4;
     opt.time_limit = 1e-6;
     const Result r = mesh(box, field, opt);
@@ -279,8 +279,8 @@ TEST_CASE("both methods report progress, and stop when the callback says so") {
   const Field field = make_field("radial", box);
   Options opt;
   opt.seeds = 600;
-  opt.leaf_seeds = 100;
-  opt.depth = 3;
+  opt.hierarchical.leaf_seeds = 100;
+  opt.hierarchical.depth = 3;
   opt.solver.p = 4;
   SECTION("hierarchical: every leaf and merge, in order, with an estimate of the time left") {
     opt.method = Method::Hierarchical;

@@ -54,6 +54,15 @@ struct Progress {
   const HierarchyProgress* hierarchy = nullptr;  ///< hierarchical method: leaves and merges done
 };
 
+/// The hierarchical method's own settings (IV-D).
+struct HierarchicalOptions {
+  int depth = 8;                  ///< kd-tree depth limit
+  int leaf_seeds = 1000;          ///< about this many seeds per leaf
+  Preprocess preprocess = Preprocess::Seeds;
+  double min_volume = 0.1;        ///< drop seeds whose clipped cell keeps less than this of its box cell
+  MergeOptions merge;             ///< junction re-optimisation
+};
+
 struct Options {
   Method method = Method::Exact;
   int seeds = 1000;               ///< number of seeds N
@@ -64,12 +73,7 @@ struct Options {
   /// Both methods: end the optimisation after this many seconds (0: no limit)
   /// with the seeds reached (status time_limit); the mesh is built from them.
   double time_limit = 0;
-  // Hierarchical method only:
-  int depth = 8;                  ///< kd-tree depth limit
-  int leaf_seeds = 1000;          ///< about this many seeds per leaf
-  Preprocess preprocess = Preprocess::Seeds;
-  double min_volume = 0.1;        ///< drop seeds whose clipped cell keeps less than this of its box cell
-  MergeOptions merge;             ///< junction re-optimisation
+  HierarchicalOptions hierarchical;  ///< the hierarchical method's own settings
   /// Both methods: welding of the sliver faces and tiny edges clipping leaves.
   /// Off by default: the exact diagram has planar faces orthogonal to the seed
   /// vectors, which welding gives up for larger smallest faces and edges.
