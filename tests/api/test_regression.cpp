@@ -21,6 +21,14 @@ Options small_run(int p) {
   return opt;
 }
 
+// 200 seeds and 5 iterations: for comparing two runs of the same input.
+Options short_run() {
+  Options opt = small_run(4);
+  opt.seeds = 200;
+  opt.solver.max_iterations = 5;
+  return opt;
+}
+
 void check_run(const Result& r, const Domain& d) {
   // Energies never increase within a stage.
   const auto& h = r.report.history;
@@ -68,9 +76,7 @@ TEST_CASE("regression: torus, radial anisotropy, p = 4, N = 500") {
 TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
   const Domain box = make_cube_grid(4);
   const Field field = make_field("levy", box);
-  Options opt = small_run(4);
-  opt.seeds = 200;
-  opt.solver.max_iterations = 5;
+  Options opt = short_run();
   opt.threads = 1;
   const Result one = mesh(box, field, opt);
   opt.threads = 2;
@@ -87,9 +93,7 @@ TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
 TEST_CASE("without the quality report, the same mesh with no quality measures and no cell arrays") {
   const Domain box = make_cube_grid(4);
   const Field field = make_field("levy", box);
-  Options opt = small_run(4);
-  opt.seeds = 200;
-  opt.solver.max_iterations = 5;
+  Options opt = short_run();
   const Result full = mesh(box, field, opt);
   opt.quality_report = false;
   const Result lean = mesh(box, field, opt);
