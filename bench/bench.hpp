@@ -21,6 +21,7 @@ struct Args {
   int hier_max_iter = -1;     ///< depths: the hierarchical method's --max-iter (-1: the default)
   int hier_lloyd_iter = -1;   ///< depths: its --lloyd-iter
   int hier_merge_iter = -1;   ///< depths: its --merge-iter
+  int leaf_seeds = 0;         ///< depths: the hierarchical method's --leaf-seeds (0: the default)
 };
 
 template <class F>

@@ -53,6 +53,7 @@ nlohmann::json depths(const Args& args) {
       if (args.hier_max_iter >= 0) o.solver.max_iterations = args.hier_max_iter;
       if (args.hier_lloyd_iter >= 0) o.solver.lloyd_iterations = args.hier_lloyd_iter;
       if (args.hier_merge_iter >= 0) o.hierarchical.merge.max_iterations = args.hier_merge_iter;
+      if (args.leaf_seeds > 0) o.hierarchical.leaf_seeds = args.leaf_seeds;
     }
     Result res;
     const double s = seconds([&] { res = mesh(domain, field, o); });
@@ -77,6 +78,7 @@ nlohmann::json depths(const Args& args) {
   if (args.hier_max_iter >= 0) hier_options["max_iter"] = args.hier_max_iter;
   if (args.hier_lloyd_iter >= 0) hier_options["lloyd_iter"] = args.hier_lloyd_iter;
   if (args.hier_merge_iter >= 0) hier_options["merge_iter"] = args.hier_merge_iter;
+  if (args.leaf_seeds > 0) hier_options["leaf_seeds"] = args.leaf_seeds;
   out["hierarchical_options"] = hier_options;
   const nlohmann::json exact = run("exact", 0, opt.threads);
   const double exact_seconds = exact["seconds"].get<double>();

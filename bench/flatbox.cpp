@@ -7,6 +7,7 @@
 
 #include "bench.hpp"
 #include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/kdtree/kdtree.hpp"
@@ -32,7 +33,7 @@ nlohmann::json flatbox(const Args& args) {
   opt.seeds = n;
   opt.solver.p = p;
   opt.method = Method::Hierarchical;
-  opt.hierarchical.depth = 1;
+  opt.hierarchical.depth = 2;  // one cut
   opt.hierarchical.leaf_seeds = 1;
   opt.hierarchical.preprocess = Preprocess::None;
   opt.hierarchical.merge.reoptimise = false;

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   depths->add_option("--hier-max-iter", args.hier_max_iter, "the hierarchical runs' --max-iter (default: cvtmesh's)");
   depths->add_option("--hier-lloyd-iter", args.hier_lloyd_iter, "the hierarchical runs' --lloyd-iter");
   depths->add_option("--hier-merge-iter", args.hier_merge_iter, "the hierarchical runs' --merge-iter");
+  depths->add_option("--leaf-seeds", args.leaf_seeds, "the hierarchical runs' --leaf-seeds (default: cvtmesh's)");
   for (CLI::App* sub : {core, iso, flat, depths}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the benchmark's)");
     sub->add_option("--p", args.p, "the power p (default: the benchmark's)");
@@ -29,7 +30,8 @@ int main(int argc, char** argv) {
     sub->add_option("--repeats", args.repeats, "timed repetitions, the median is reported")->capture_default_str();
   }
   CLI11_PARSE(app, argc, argv);
-  if (args.match_iter < 0 || args.hier_max_iter < -1 || args.hier_lloyd_iter < -1 || args.hier_merge_iter < -1) {
+  if (args.match_iter < 0 || args.hier_max_iter < -1 || args.hier_lloyd_iter < -1 || args.hier_merge_iter < -1 ||
+      args.leaf_seeds < 0) {
     std::cerr << "cvtmesh-bench: error: iteration counts must be >= 0\n";
     return 2;
   }

@@ -2,6 +2,7 @@
 
 #include "bench.hpp"
 #include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"

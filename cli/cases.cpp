@@ -12,8 +12,11 @@ const std::vector<Case>& cases() {
       {"test5-radial", "cube20", "radial", 10000, 4, "Test 5: refined box, radial anisotropy"},
       {"test5-constant", "cube20", "constant", 10000, 4, "Test 5: refined box, constant anisotropy (ratio 2)"},
       {"test5-periodic", "cube20", "periodic", 10000, 4, "Test 5: refined box, rotated periodic density"},
-      {"TR", "torus", "radial", 100000, 4, "Test 4: torus, radial anisotropy"},
-      {"TC", "torus", "constant", 100000, 4, "Test 4: torus, constant anisotropy"},
+      // The paper's torus: 326,000 seeds in its bounding box for 100,000
+      // cells, a box of 3.26 times its volume, 4 (R + r)^2 / (pi^2 R r) = 3.26
+      // at R = 1, r = 0.17 (the default torus, r = 0.4, gives 1.99).
+      {"TR", "torus:1,0.17", "radial", 100000, 4, "Test 4: torus, radial anisotropy"},
+      {"TC", "torus:1,0.17", "constant", 100000, 4, "Test 4: torus, constant anisotropy"},
       {"BD", "box", "periodic", 100000, 4, "Test 4: box, rotated Test 1 density"},
   };
   return all;

@@ -13,7 +13,9 @@
 
 #include "cases.hpp"
 #include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/levy_liu.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/seeds_io.hpp"
 #include "cvtmesh/engine/surface_io.hpp"
@@ -81,7 +83,7 @@ struct RunArgs {
 };
 
 struct EnergyArgs {
-  std::string domain = "box", field = "iso", seeds_in, gradient_out;
+  std::string domain = "box", field = "iso", method = "exact", seeds_in, gradient_out;
   int p = 2, threads = 0;
 };
 
@@ -178,8 +180,14 @@ int energy(const EnergyArgs& a) {
   check.validate();
   validate_field(field, domain, a.p);
   const std::vector<Vec3> seeds = read_points(a.seeds_in);
+  const Method method = parse_method(a.method);
+  if (method == Method::Hierarchical)
+    throw InputError("--method hierarchical: the energy at given seeds is the exact method's (use exact or levy-liu)");
   const ThreadLimit limit(a.threads);
-  const Evaluation ev = evaluate(Region::voi(domain), LpEnergy(field, a.p, 1, Derivatives::Total), seeds);
+  const std::unique_ptr<EnergyModel> model = method == Method::LevyLiu
+                                                 ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, domain))
+                                                 : std::unique_ptr<EnergyModel>(new LpModel(field));
+  const Evaluation ev = evaluate(Region::voi(domain), *model->at(a.p, Derivatives::Total), seeds);
   if (!a.gradient_out.empty()) write_points(a.gradient_out, ev.gradient);
   std::printf("energy %.17g\n", ev.energy);
   return 0;
@@ -256,12 +264,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--tetgen", ra.tetgen, "TetGen switches for a surface domain (quality: q, volume bound: a)")
       ->capture_default_str();
-  run_cmd->add_option("--field", ra.field, "iso | constant | radial[:cx,cy,cz] | levy | cylinder | periodic")
+  run_cmd->add_option("--field", ra.field, "iso | constant | radial[:cx,cy,cz] | levy | cylinder | periodic | periodic-radial")
       ->capture_default_str();
   run_cmd->add_option("--seeds", ra.seeds, "number of seeds N")->capture_default_str();
   run_cmd->add_option("--p", ra.p, "the power p of the Lp energy, even >= 2")->capture_default_str();
-  run_cmd->add_option("--method", ra.method, "exact | hierarchical")->capture_default_str();
-  run_cmd->add_option("--depth", ra.depth, "hierarchical: kd-tree depth limit")->capture_default_str();
+  run_cmd->add_option("--method", ra.method, "exact | hierarchical | levy-liu (the exact method on the baseline energy of Levy and Liu, M constant per VOI tetrahedron)")->capture_default_str();
+  run_cmd->add_option("--depth", ra.depth, "hierarchical: kd-tree levels at most, as the paper counts them: 1 is a single leaf (the exact method on the bounding box, clipped once), d allows up to 2^(d-1) leaves")->capture_default_str();
   run_cmd->add_option("--leaf-seeds", ra.leaf_seeds, "hierarchical: about this many seeds per leaf")
       ->capture_default_str();
   run_cmd->add_option("--preprocess", ra.preprocess,
@@ -331,6 +339,7 @@ int main(int argc, char** argv) {
   energy_cmd->add_option("--domain", ea.domain, "as for run")->capture_default_str();
   energy_cmd->add_option("--field", ea.field, "as for run")->capture_default_str();
   energy_cmd->add_option("--p", ea.p, "the power p")->capture_default_str();
+  energy_cmd->add_option("--method", ea.method, "exact (the continuous Lp-CVT energy) | levy-liu")->capture_default_str();
   energy_cmd->add_option("--seeds-in", ea.seeds_in, "seeds, one 'x y z' per line")->required();
   energy_cmd->add_option("--gradient-out", ea.gradient_out, "the gradient, one line per seed");
   energy_cmd->add_option("--threads", ea.threads, "worker threads (0 = all cores)");

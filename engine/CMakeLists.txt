@@ -16,6 +16,7 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/rvd.cpp
   src/vertex_faces.cpp
   src/energy.cpp
+  src/levy_liu.cpp
   src/evaluation.cpp
   src/sampling.cpp
   src/descent.cpp

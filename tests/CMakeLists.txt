@@ -21,6 +21,7 @@ cvtmesh_test(test_engine
   engine/test_readers.cpp
   engine/test_rvd.cpp
   engine/test_energy.cpp
+  engine/test_levy_liu.cpp
   engine/test_solver.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_postprocess)

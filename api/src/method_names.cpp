@@ -8,8 +8,8 @@ namespace cvtmesh {
 
 namespace {
 
-constexpr std::array<std::pair<Method, const char*>, 2> kMethods{
-    {{Method::Exact, "exact"}, {Method::Hierarchical, "hierarchical"}}};
+constexpr std::array<std::pair<Method, const char*>, 3> kMethods{
+    {{Method::Exact, "exact"}, {Method::Hierarchical, "hierarchical"}, {Method::LevyLiu, "levy-liu"}}};
 constexpr std::array<std::pair<Preprocess, const char*>, 3> kPreprocess{
     {{Preprocess::Seeds, "seeds"}, {Preprocess::Density, "density"}, {Preprocess::None, "none"}}};
 

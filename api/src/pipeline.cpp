@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/levy_liu.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/kdtree/vegas.hpp"
@@ -57,7 +59,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
       p.hierarchy = &hp;
       return options.on_progress(p);
     };
-  const HierarchyResult hr = optimise_hierarchy(box, falloff, total, h);
+  const HierarchyResult hr = optimise_hierarchy(box, falloff, LpModel(falloff), total, h);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec3> kept = drop_low_volume_seeds(domain, box, hr.seeds, options.hierarchical.min_volume, report.removed_seeds);
   const double post = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -140,7 +142,8 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   const Region region = Region::voi(domain);
   Options timed = options;
-  if (options.on_progress && options.method == Method::Exact)
+  const bool whole_voi = options.method != Method::Hierarchical;  // one solve over the VOI
+  if (options.on_progress && whole_voi)
     timed.solver.on_iteration = [&options](const IterationRecord& r) {
       if (options.solver.on_iteration && !options.solver.on_iteration(r)) return false;
       Progress p;
@@ -155,17 +158,19 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
 
   Result out;
   SolveResult solved;
-  if (options.method == Method::Exact) {
+  const std::unique_ptr<EnergyModel> model = options.method == Method::LevyLiu
+                                                 ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, domain))
+                                                 : std::unique_ptr<EnergyModel>(new LpModel(field));
+  if (whole_voi) {
     std::vector<Vec3> seeds = options.initial_seeds.empty()
                                   ? sample_seeds(domain, field, options.seeds, options.random_seed)
                                   : options.initial_seeds;
-    solved = optimise(std::move(seeds), region, field, timed.solver);
+    solved = optimise(std::move(seeds), region, *model, timed.solver);
     out.seeds = std::move(solved.seeds);
   } else {
     out.seeds = hierarchical_seeds(domain, field, timed, out.report);
   }
-  const LpEnergy lp(field, options.solver.p, options.solver.cubature_margin, Derivatives::Total, Moments::Second);
-  const Evaluation ev = evaluate(region, lp, out.seeds);
+  const Evaluation ev = evaluate(region, *model->at(options.solver.p, Derivatives::Total, Moments::Second), out.seeds);
   out.mesh = build_mesh(region, out.seeds, options.boundary);
   out.report.cleaning = clean_mesh(out.mesh, options.clean);
   const MeshCheck check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);
@@ -205,7 +210,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.valid = check.valid;
   r.iterations = solved.iterations + r.leaf_iterations + r.merge_iterations;
   r.evaluations = solved.evaluations + r.leaf_evaluations + r.merge_evaluations + 1;
-  if (options.method == Method::Exact) {
+  if (whole_voi) {
     r.status = solved.status;
     r.stages = std::move(solved.stages);
   }

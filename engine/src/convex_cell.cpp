@@ -191,6 +191,7 @@ ClipResult ConvexCell::clip(const Plane& plane, PlaneTag tag) {
     *this = ConvexCell();
     return ClipResult::Vanished;
   }
+  out.source_ = source_;
   swap(out);
   return ClipResult::Clipped;
 }
@@ -201,6 +202,7 @@ void ConvexCell::swap(ConvexCell& other) {
   begin_.swap(other.begin_);
   face_plane_.swap(other.face_plane_);
   face_tag_.swap(other.face_tag_);
+  std::swap(source_, other.source_);
 }
 
 Vec3 ConvexCell::vertex_mean() const {

@@ -207,7 +207,7 @@ struct ConvergenceTest {
 
 }  // namespace
 
-Objective full_objective(const Region& region, const LpEnergy& energy) {
+Objective full_objective(const Region& region, const CellEnergy& energy) {
   return [&region, &energy](const std::vector<Vec3>& seeds) { return evaluate(region, energy, seeds); };
 }
 
@@ -299,17 +299,11 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
   return result;
 }
 
-StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& field,
+StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const CellEnergy& dens,
                   const SolverOptions& options, double step_tolerance,
                   const std::function<bool(const IterationRecord&)>& record) {
   StageResult result;
   result.status = Termination::MaxIterations;
-  // eq. (10) with the identity frame: M = sqrt(rho) I at p = 2; only the moments are needed.
-  // A uniform field has rho = 1: its cells' moments are then in closed form.
-  const Field density = field.varies()
-                            ? Field::isotropic("density", [&field](const Vec3& y) { return field.density(y); })
-                            : Field::uniform("density", Mat3::Identity());
-  const LpEnergy dens(density, 2, options.cubature_margin, Derivatives::None);
   ConvergenceTest test{options, step_tolerance, 0.0, {}};  // no gradient test for Lloyd
   for (int it = 1; it <= options.lloyd_iterations; ++it) {
     const Evaluation ev = evaluate(region, dens, seeds);

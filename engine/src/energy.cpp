@@ -232,6 +232,37 @@ void volume_gradient(const Vec3 t[4], Vec3 dv[3]) {
   dv[0] = e2.cross(e3) / 6, dv[1] = e3.cross(e1) / 6, dv[2] = e1.cross(e2) / 6;
 }
 
+// Each piece k with M constant on it (sample_of(k)): the fan from x_i,
+// integrated in closed form, and the vertex terms of its derivatives.
+template <class SampleOf>
+void add_uniform_pieces(CellSums& sums, int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
+                        SampleOf&& sample_of, int p, bool gradient, bool second, const Neighbours& neighbours,
+                        Vec3* cross) {
+  thread_local std::vector<Vec3> dEdv;  // dE_i / dv by vertex of the piece
+  thread_local VertexFaces faces;
+  const Vec3& xi = seeds[i];
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const ConvexCell& piece = pieces[k];
+    const FieldSample& sample = sample_of(k);
+    if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
+    Vec3 own = Vec3::Zero();  // the apex's share of dE_i/dx_i
+    for_each_fan_tet(piece, xi, [&](const int v[3], const Vec3 t[4]) {
+      const double vol = tet_volume(t[0], t[1], t[2], t[3]);
+      TetTerms terms;
+      closed_form_tet(sample, p, xi, t, vol, gradient, second, sums, terms);
+      if (!gradient) return;
+      Vec3 dv[3];
+      volume_gradient(t, dv);
+      own += vol * terms.dfdy[0] - terms.sum_f * (dv[0] + dv[1] + dv[2]);
+      for (int j = 0; j < 3; ++j) dEdv[v[j]] += vol * terms.dfdy[j + 1] + terms.sum_f * dv[j];
+    });
+    if (!gradient) continue;
+    faces.build(piece);
+    add_vertex_terms(piece, faces, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
+    sums.out.gradient += own;
+  }
+}
+
 }  // namespace
 
 LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivatives, Moments moments)
@@ -270,48 +301,40 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
     sums.out.hessian = 2 * isotropic_scale_ * sums.out.volume * Mat3::Identity();  // eq. (6)
     return finish(sums, xi, second);
   }
+  if (uniform) {
+    add_uniform_pieces(sums, i, seeds, pieces, [&](std::size_t) -> const FieldSample& { return at_seed; }, p_,
+                       gradient, second, neighbours, cross);
+    return finish(sums, xi, second);
+  }
   thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
   thread_local VertexFaces faces;
   for (const ConvexCell& piece : pieces) {
     if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
     Vec3 own = Vec3::Zero();  // the apex's and the feet's share of dE_i/dx_i
-    if (uniform) {
-      for_each_fan_tet(piece, xi, [&](const int v[3], const Vec3 t[4]) {
+    // Tets (c, a, b, d): c = x_i, a the foot of x_i on a face's plane, (b, d)
+    // each edge of that face. Apex and feet move continuously with the seeds,
+    // so the cubature's E^h changes continuously when the cell's
+    // combinatorics does (a fan from one of the cell's vertices would jump).
+    for (int face = 0; face < piece.face_count(); ++face) {
+      const int* loop = piece.face_begin(face);
+      const int n = piece.face_size(face);
+      const Vec3 a = foot(piece, face, seeds, i);
+      Vec3 dEda = Vec3::Zero();
+      for (int k = 0; k < n; ++k) {
+        const int ib = loop[k], id = loop[k + 1 == n ? 0 : k + 1];
+        const Vec3 t[4] = {xi, a, piece.vertex(ib), piece.vertex(id)};
         const double vol = tet_volume(t[0], t[1], t[2], t[3]);
         TetTerms terms;
-        closed_form_tet(at_seed, p_, xi, t, vol, gradient, second, sums, terms);
-        if (!gradient) return;
+        cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
+        if (!gradient) continue;
         Vec3 dv[3];
         volume_gradient(t, dv);
         own += vol * terms.dfdy[0] - terms.sum_f * (dv[0] + dv[1] + dv[2]);
-        for (int j = 0; j < 3; ++j) dEdv[v[j]] += vol * terms.dfdy[j + 1] + terms.sum_f * dv[j];
-      });
-    } else {
-      // Tets (c, a, b, d): c = x_i, a the foot of x_i on a face's plane, (b, d)
-      // each edge of that face. Apex and feet move continuously with the seeds,
-      // so the cubature's E^h changes continuously when the cell's
-      // combinatorics does (a fan from one of the cell's vertices would jump).
-      for (int face = 0; face < piece.face_count(); ++face) {
-        const int* loop = piece.face_begin(face);
-        const int n = piece.face_size(face);
-        const Vec3 a = foot(piece, face, seeds, i);
-        Vec3 dEda = Vec3::Zero();
-        for (int k = 0; k < n; ++k) {
-          const int ib = loop[k], id = loop[k + 1 == n ? 0 : k + 1];
-          const Vec3 t[4] = {xi, a, piece.vertex(ib), piece.vertex(id)};
-          const double vol = tet_volume(t[0], t[1], t[2], t[3]);
-          TetTerms terms;
-          cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
-          if (!gradient) continue;
-          Vec3 dv[3];
-          volume_gradient(t, dv);
-          own += vol * terms.dfdy[0] - terms.sum_f * (dv[0] + dv[1] + dv[2]);
-          dEda += vol * terms.dfdy[1] + terms.sum_f * dv[0];
-          dEdv[ib] += vol * terms.dfdy[2] + terms.sum_f * dv[1];
-          dEdv[id] += vol * terms.dfdy[3] + terms.sum_f * dv[2];
-        }
-        if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);
+        dEda += vol * terms.dfdy[1] + terms.sum_f * dv[0];
+        dEdv[ib] += vol * terms.dfdy[2] + terms.sum_f * dv[1];
+        dEdv[id] += vol * terms.dfdy[3] + terms.sum_f * dv[2];
       }
+      if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);
     }
     if (!gradient) continue;
     faces.build(piece);
@@ -319,6 +342,36 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
     sums.out.gradient += own;
   }
   return finish(sums, xi, second);
+}
+
+CellIntegrals integrate_piecewise_uniform(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
+                                          const FieldSample* sample, int p, Derivatives derivatives, Moments moments,
+                                          const Neighbours& neighbours, Vec3* cross) {
+  const bool gradient = derivatives != Derivatives::None;
+  const bool second = moments == Moments::Second;
+  if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());
+  CellSums sums;
+  add_uniform_pieces(sums, i, seeds, pieces, [&](std::size_t k) -> const FieldSample& { return sample[k]; }, p,
+                     gradient, second, neighbours, cross);
+  return finish(sums, seeds[i], second);
+}
+
+LpModel::LpModel(const Field& field, int margin)
+    : field_(field),
+      density_(field.varies()
+                   ? Field::isotropic("density", [&field](const Vec3& y) { return field.density(y); })
+                   : Field::uniform("density", Mat3::Identity())),
+      margin_(margin) {
+  if (margin < 0 || margin > 8) throw InputError("the cubature margin must be in 0..8");
+  density_.set_length_scale(field.length_scale());
+}
+
+std::unique_ptr<CellEnergy> LpModel::make(int p, Derivatives derivatives, Moments moments) const {
+  return std::make_unique<LpEnergy>(field_, p, margin_, derivatives, moments);
+}
+
+std::unique_ptr<CellEnergy> LpModel::lloyd() const {
+  return std::make_unique<LpEnergy>(density_, 2, margin_, Derivatives::None);
 }
 
 }  // namespace cvtmesh

@@ -5,8 +5,8 @@
 
 namespace cvtmesh {
 
-Evaluation evaluate(const Region& region, const LpEnergy& energy, const std::vector<Vec3>& seeds) {
-  const RestrictedDiagram rvd(region, seeds);
+Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds) {
+  const RestrictedDiagram rvd(region, seeds, energy.cutting());
   const Neighbours& nb = rvd.neighbours();
   Evaluation ev;
   const int n = rvd.size();

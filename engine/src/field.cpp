@@ -202,15 +202,22 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
   if (spec == "levy")
     // Test 1: density on [-1,1]^3 with facets oriented towards the origin.
     return Field("levy", levy_density, [](const Vec3& y) { return radial_frame(y, Vec3::Zero()); }, ones);
-  if (spec == "periodic") {
+  if (spec == "periodic" || spec == "periodic-radial") {
     // BD / Test 5: the Test 1 density, rescaled from the domain's box onto
-    // [-1,1]^3 by u = R (2 (y - lo) / ext - 1) and rotated; isotropic.
+    // [-1,1]^3 by u = R (2 (y - lo) / ext - 1) and rotated; isotropic. The
+    // paper's text gives BD "the density from Test 1", the caption of its
+    // Fig. 11 "periodic density and anisotropy from Test 1": periodic-radial
+    // adds Test 1's frame, radial about u = 0, carried back to y (rows P_u R).
     const Box b = domain.bounding_box();
     const Mat3 R = bd_rotation();
     const Vec3 lo = b.lo, ext = b.hi - b.lo;
     auto map = [=](const Vec3& y) -> Vec3 { return R * Vec3((2 * (y - lo).cwiseQuotient(ext)).array() - 1.0); };
+    auto rho = [=](const Vec3& y) { return levy_density(map(y)); };
+    if (spec == "periodic-radial")
+      return Field("periodic-radial", rho, [=](const Vec3& y) -> Mat3 { return radial_frame(map(y), Vec3::Zero()) * R; },
+                   ones);
     return Field::isotropic(
-        "periodic", [=](const Vec3& y) { return levy_density(map(y)); },
+        "periodic", rho,
         [=](const Vec3& y) -> Vec3 { return (R.transpose() * levy_density_gradient(map(y))).cwiseQuotient(ext / 2); });
   }
   if (spec == "cylinder") {
@@ -239,7 +246,7 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
                  });
   }
   throw InputError("unknown field '" + spec +
-                   "' (expected iso, constant, radial[:cx,cy,cz], levy, cylinder, periodic)");
+                   "' (expected iso, constant, radial[:cx,cy,cz], levy, cylinder, periodic, periodic-radial)");
 }
 
 }  // namespace

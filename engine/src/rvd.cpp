@@ -2,15 +2,19 @@
 
 #include <algorithm>
 
+#include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/tolerances.hpp"
 
 namespace cvtmesh {
 
-RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds)
-    : RestrictedDiagram(region, seeds, delaunay_neighbours(seeds)) {}
+RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Cutting cutting)
+    : RestrictedDiagram(region, seeds, delaunay_neighbours(seeds), cutting) {}
 
-RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours)
-    : region_(region), seeds_(seeds), neighbours_(std::move(neighbours)) {
+RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours,
+                                     Cutting cutting)
+    : region_(region), seeds_(seeds), neighbours_(std::move(neighbours)), cutting_(cutting) {
+  if (cutting_ == Cutting::Tetrahedra && region_.is_box())
+    throw InputError("cells can be cut by VOI tetrahedra only in a tetrahedral VOI, not in a box region");
   if (region_.is_box()) {
     start_ = ConvexCell::box(region_.box);
   } else if (region_.domain->is_convex()) {
@@ -87,10 +91,28 @@ bool RestrictedDiagram::touches_boundary(const ConvexCell& cell) const {
   return touches;
 }
 
+// Each VOI tetrahedron near the cell, cut by the cell's bisectors.
+void RestrictedDiagram::split_by_tetrahedra(const ConvexCell& c, std::vector<ConvexCell>& pieces) const {
+  const Domain& d = *region_.domain;
+  d.tet_tree().query(c.bounding_box(), [&](int t) {
+    const auto& f = d.tet_faces(t);
+    ConvexCell piece = ConvexCell::tetrahedron(
+        d.tet_corners(t), {PlaneTag::tet_face(f[0]), PlaneTag::tet_face(f[1]),
+                           PlaneTag::tet_face(f[2]), PlaneTag::tet_face(f[3])});
+    piece.set_source(t);
+    for (int k = 0; k < c.face_count(); ++k) {
+      if (c.face_tag(k).kind() != PlaneKind::Bisector) continue;
+      if (piece.clip(c.face_plane(k), c.face_tag(k)) == ClipResult::Vanished) return;
+    }
+    pieces.push_back(std::move(piece));
+  });
+}
+
 void RestrictedDiagram::cell(int i, std::vector<ConvexCell>& pieces) const {
   pieces.clear();
   ConvexCell c = voronoi_cell(i, start_);
   if (c.empty()) return;
+  if (cutting_ == Cutting::Tetrahedra) return split_by_tetrahedra(c, pieces);
   if (region_.is_box() || region_.domain->is_convex()) {
     pieces.push_back(std::move(c));
     return;
@@ -102,17 +124,7 @@ void RestrictedDiagram::cell(int i, std::vector<ConvexCell>& pieces) const {
     if (d.locate(probe) >= 0) pieces.push_back(std::move(c));
     return;
   }
-  d.tet_tree().query(c.bounding_box(), [&](int t) {
-    const auto& f = d.tet_faces(t);
-    ConvexCell piece = ConvexCell::tetrahedron(
-        d.tet_corners(t), {PlaneTag::tet_face(f[0]), PlaneTag::tet_face(f[1]),
-                           PlaneTag::tet_face(f[2]), PlaneTag::tet_face(f[3])});
-    for (int k = 0; k < c.face_count(); ++k) {
-      if (c.face_tag(k).kind() != PlaneKind::Bisector) continue;
-      if (piece.clip(c.face_plane(k), c.face_tag(k)) == ClipResult::Vanished) return;
-    }
-    pieces.push_back(std::move(piece));
-  });
+  split_by_tetrahedra(c, pieces);
 }
 
 }  // namespace cvtmesh

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "cvtmesh/engine/descent.hpp"
+#include "cvtmesh/engine/energy.hpp"
 
 namespace cvtmesh {
 
@@ -46,12 +47,17 @@ void SolverOptions::validate() const {
     throw InputError("gradient tolerance must be >= 0");
   if (window < 1) throw InputError("the energy window must be >= 1 iteration");
   if (memory < 1) throw InputError("L-BFGS memory must be >= 1");
-  if (cubature_margin < 0 || cubature_margin > 8) throw InputError("cubature margin must be in 0..8");
 }
 
 SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field& field,
                      const SolverOptions& options) {
+  return optimise(std::move(seeds), region, LpModel(field), options);
+}
+
+SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const EnergyModel& model,
+                     const SolverOptions& options) {
   options.validate();
+  model.check(region);
   SolveResult result;
   const auto start = std::chrono::steady_clock::now();
   bool timed_out = false;
@@ -80,11 +86,12 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field&
   };
   SolverOptions warm = options;
   warm.energy_tolerance = options.warm_start_tolerance;
-  if (options.lloyd_iterations > 0) add(Stage::Lloyd, 2, lloyd(seeds, region, field, warm, step_tol, record));
+  if (options.lloyd_iterations > 0)
+    add(Stage::Lloyd, 2, lloyd(seeds, region, *model.lloyd(), warm, step_tol, record));
   auto halted = [&] { return result.status == Termination::Stopped || result.status == Termination::TimeLimit; };
   for (int p = options.progressive ? 2 : options.p; p <= options.p && !halted(); p += 2) {
-    const LpEnergy energy(field, p, options.cubature_margin, Derivatives::Total);
-    add(Stage::Descent, p, descend(seeds, full_objective(region, energy), region.box, p, p < options.p ? warm : options,
+    const std::unique_ptr<CellEnergy> energy = model.at(p, Derivatives::Total);
+    add(Stage::Descent, p, descend(seeds, full_objective(region, *energy), region.box, p, p < options.p ? warm : options,
                               step_tol, record));
   }
   result.seeds = std::move(seeds);

@@ -16,9 +16,10 @@ double since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total_seeds,
+HierarchyResult optimise_hierarchy(const Box& box, const Field& field, const EnergyModel& energy, int total_seeds,
                                    const HierarchyOptions& options) {
   options.merge.validate();
+  energy.check(Region::of_box(box));
   HierarchyResult out;
   auto t0 = std::chrono::steady_clock::now();
   out.tree = split(box, field, total_seeds, options.split);
@@ -80,7 +81,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
         leaf_status[n] = late ? Termination::TimeLimit : Termination::Stopped;
         return;
       }
-      SolveResult r = optimise(std::move(start_seeds), Region::of_box(nd.box), field, task_solver);
+      SolveResult r = optimise(std::move(start_seeds), Region::of_box(nd.box), energy, task_solver);
       seeds[n] = std::move(r.seeds);
       leaf_iterations[n] = r.iterations;
       leaf_evaluations[n] = r.evaluations;
@@ -97,7 +98,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total
       std::vector<Vec3>().swap(seeds[c]);
     }
     const bool stopped = stop;
-    merged[n] = merge_children(nd.box, nd.axis, nd.cut, field, s, task_solver, stopped ? concatenate : options.merge);
+    merged[n] = merge_children(nd.box, nd.axis, nd.cut, energy, s, task_solver, stopped ? concatenate : options.merge);
     if (stopped) merged[n].status = Termination::Stopped;
     seconds[n] = since(start);
     report_progress(false, nd.seeds, seconds[n], merged[n].energy_after);

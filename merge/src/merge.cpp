@@ -20,7 +20,7 @@ void MergeOptions::validate() const {
 namespace {
 
 // One round: the junction of the current seeds, then the constrained descent.
-bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& energy, std::vector<Vec3>& seeds,
+bool reoptimise_round(const Box& parent, int axis, double cut, const CellEnergy& energy, std::vector<Vec3>& seeds,
                       const SolverOptions& solver, const MergeOptions& options, bool first, MergeReport& report) {
   const Junction junction = find_junction(parent, seeds, axis, cut);
   if (first) {
@@ -83,12 +83,13 @@ bool reoptimise_round(const Box& parent, int axis, double cut, const LpEnergy& e
 
 }  // namespace
 
-MergeReport merge_children(const Box& parent, int axis, double cut, const Field& field, std::vector<Vec3>& seeds,
-                           const SolverOptions& solver, const MergeOptions& options) {
+MergeReport merge_children(const Box& parent, int axis, double cut, const EnergyModel& model,
+                           std::vector<Vec3>& seeds, const SolverOptions& solver, const MergeOptions& options) {
   MergeReport report;
-  const LpEnergy energy(field, solver.p, solver.cubature_margin);
+  model.check(Region::of_box(parent));
+  const std::unique_ptr<CellEnergy> energy = model.at(solver.p, Derivatives::Gradient);
   for (int round = 0; round < options.rounds; ++round)
-    if (!reoptimise_round(parent, axis, cut, energy, seeds, solver, options, round == 0, report)) break;
+    if (!reoptimise_round(parent, axis, cut, *energy, seeds, solver, options, round == 0, report)) break;
   return report;
 }
 

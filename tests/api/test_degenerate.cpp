@@ -20,7 +20,7 @@ Options quick(int seeds, const std::string& method = "exact") {
   opt.solver.max_iterations = 20;
   opt.solver.lloyd_iterations = 10;
   opt.hierarchical.leaf_seeds = std::max(1, seeds / 4);
-  opt.hierarchical.depth = 2;
+  opt.hierarchical.depth = 3;
   return opt;
 }
 

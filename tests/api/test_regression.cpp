@@ -150,7 +150,7 @@ TEST_CASE("a field that fails only between the VOI's vertices is caught where th
       opt.method = parse_method(method);
       opt.seeds = 300;
       opt.hierarchical.leaf_seeds = 100;
-      opt.hierarchical.depth = 2;
+      opt.hierarchical.depth = 3;
       opt.solver.p = 4;
       const Field f("holed", bad_in_ball(value), [](const Vec3&) -> Mat3 { return Mat3::Identity(); },
                     [](const Vec3&) -> Vec3 { return Vec3(1, 2, 3); });

@@ -1,5 +1,6 @@
 // The command line as a user meets it: exit codes, messages, files.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <array>
 #include <fstream>
@@ -86,6 +87,30 @@ TEST_CASE("energy prints f_CVT with 17 digits and the gradient per seed") {
   CHECK(std::count(g.begin(), g.end(), '\n') == 4);
   const Outcome b = run("energy --domain cube20 --field radial --p 4 --seeds-in " + seeds);
   CHECK(a.out == b.out);
+}
+
+TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu") {
+  const std::string seeds = write_file("ll_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
+  const Outcome exact = run("energy --domain cube20 --field radial --p 4 --seeds-in " + seeds);
+  const Outcome ll = run("energy --domain cube20 --field radial --p 4 --method levy-liu --seeds-in " + seeds);
+  REQUIRE(exact.code == 0);
+  REQUIRE(ll.code == 0);
+  const double e_exact = std::stod(exact.out.substr(exact.out.rfind(' ') + 1));
+  const double e_ll = std::stod(ll.out.substr(ll.out.rfind(' ') + 1));
+  CHECK(e_ll != e_exact);  // M is piecewise constant
+  CHECK(std::abs(e_ll - e_exact) <= 0.01 * e_exact);  // on cube20's 48,000 tetrahedra
+  const Outcome hier = run("energy --method hierarchical --seeds-in " + seeds);
+  CHECK(hier.code == 2);
+  CHECK(hier.err.find("--method hierarchical") != std::string::npos);
+
+  const std::string mesh = scratch("ll.vtu"), report = scratch("ll.json");
+  const Outcome o = run("run --quiet --domain torus --field periodic --p 4 --seeds 200 --method levy-liu --out " + mesh +
+                        " --report " + report);
+  REQUIRE(o.code == 0);
+  CHECK(o.out.find("levy-liu: 200 cells") != std::string::npos);
+  const std::string json = slurp(report);
+  CHECK(json.find("\"method\": \"levy-liu\"") != std::string::npos);
+  CHECK(json.find("\"status\": \"converged\"") != std::string::npos);
 }
 
 TEST_CASE("bad input exits with code 2 and one clear line") {
@@ -206,7 +231,7 @@ TEST_CASE("progress goes to stderr as plain lines when it is not a terminal, and
   CHECK(exact.err.find("descent p=2  iter    1") != std::string::npos);
   CHECK(exact.err.find("descent p=4") != std::string::npos);
   CHECK(exact.err.find('\r') == std::string::npos);  // no in-place rewriting off a terminal
-  const Outcome hier = run("run --seeds 600 --p 4 --out \"\" --method hierarchical --leaf-seeds 100 --depth 2");
+  const Outcome hier = run("run --seeds 600 --p 4 --out \"\" --method hierarchical --leaf-seeds 100 --depth 3");
   REQUIRE(hier.code == 0);
   // One line per leaf and merge: 4 leaves and 3 merges at depth 2.
   CHECK(std::count(hier.err.begin(), hier.err.end(), '\n') == 7);

@@ -7,14 +7,17 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/engine/solver.hpp"
+#include "support/gradient_check.hpp"
 #include "support/linear_field.hpp"
 
 using namespace cvtmesh;
+using cvtmesh::test::check_gradient_of;
 using cvtmesh::test::linear_field;
 
 namespace {
@@ -25,54 +28,6 @@ double tet_second_moment(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3
   double s = 0;
   for (const Vec3& w : v) s += w.squaredNorm();
   return tet_volume(a, b, c, d) / 20.0 * (s + (v[0] + v[1] + v[2] + v[3]).squaredNorm());
-}
-
-// The energy of seed i's cell and its neighbours' (the only cells that move
-// with x_i), so that rounding in the other cells does not swamp the difference.
-double local_energy(const Region& region, const LpEnergy& e, const std::vector<Vec3>& seeds, int i,
-                    const Neighbours& nb) {
-  const RestrictedDiagram rvd(region, seeds);
-  std::vector<ConvexCell> pieces;
-  std::vector<Vec3> cross(rvd.neighbours().index.size());
-  double sum = 0;
-  auto add = [&](int c) {
-    rvd.cell(c, pieces);
-    sum += e.integrate(c, seeds, pieces, rvd.neighbours(), cross.data() + rvd.neighbours().offset[c]).energy;
-  };
-  add(i);
-  for (const int* k = nb.begin(i); k != nb.end(i); ++k) add(*k);
-  return sum;
-}
-
-// Central differences of the local energy. The cubature energy is smooth
-// while each cell keeps its combinatorics; a step of 1e-6 of the cell size
-// stays within that (larger steps may cross a bisector sweeping over a VOI
-// vertex, where the fan of the piece changes).
-double local_difference(const Region& region, const LpEnergy& e, std::vector<Vec3> seeds, int i, int j, double h,
-                        const Neighbours& nb) {
-  const double x = seeds[i][j];
-  seeds[i][j] = x + h;
-  const double fp = local_energy(region, e, seeds, i, nb);
-  seeds[i][j] = x - h;
-  const double fm = local_energy(region, e, seeds, i, nb);
-  return (fp - fm) / (2 * h);
-}
-
-// |fd - g| <= 1e-5 max(|g|, 1e-3 max |g|) for every coordinate of every
-// `stride`-th seed: the gradient is that of the energy that is computed.
-void check_gradient_of(const Region& region, const LpEnergy& e, const std::vector<Vec3>& seeds, int stride) {
-  const Evaluation ev = evaluate(region, e, seeds);
-  const Neighbours nb = delaunay_neighbours(seeds);
-  double scale = 0;
-  for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
-  const double h = 1e-6 * std::cbrt(region.volume() / seeds.size());
-  for (int i = 0; i < static_cast<int>(seeds.size()); i += stride)
-    for (int j = 0; j < 3; ++j) {
-      const double fd = local_difference(region, e, seeds, i, j, h, nb);
-      INFO("field " << e.field().name() << ", p = " << e.p() << ", seed " << i << ", coordinate " << j << ": fd "
-                    << std::setprecision(12) << fd << ", gradient " << ev.gradient[i][j] << ", scale " << scale);
-      CHECK(std::abs(fd - ev.gradient[i][j]) <= 1e-5 * std::max(std::abs(ev.gradient[i][j]), 1e-3 * scale));
-    }
 }
 
 struct NamedDomain {
@@ -131,7 +86,7 @@ TEST_CASE("the gradient matches central differences in a box, for p = 2 to 8 and
   for (auto& s : seeds) s = Vec3(u(rng), u(rng), u(rng));
   const Region region = Region::of_box(Box{});
   const Field field = linear_field();
-  for (int p : {2, 4, 6, 8}) check_gradient_of(region, LpEnergy(field, p, p), seeds, 3);
+  for (int p : {2, 4, 6, 8}) check_gradient_of(region, LpEnergy(field, p, p), seeds, 3, "linear, p = " + std::to_string(p));
 }
 
 TEST_CASE("the gradient matches central differences in the torus, for p = 2 to 6 and a varying field") {
@@ -140,7 +95,7 @@ TEST_CASE("the gradient matches central differences in the torus, for p = 2 to 6
   const std::vector<Vec3> seeds = sample_seeds(torus, make_field("iso", torus), 60, 13);
   const Region region = Region::voi(torus);
   const Field field = linear_field();
-  for (int p : {2, 4, 6}) check_gradient_of(region, LpEnergy(field, p, p), seeds, 30);
+  for (int p : {2, 4, 6}) check_gradient_of(region, LpEnergy(field, p, p), seeds, 30, "linear, p = " + std::to_string(p));
 }
 
 TEST_CASE("the preconditioner blocks of eq. (6) are symmetric positive definite") {
@@ -174,11 +129,11 @@ TEST_CASE("energy evaluation does not depend on the thread count") {
 TEST_CASE("the gradient is that of the computed energy for every built-in field and domain, at random seeds") {
   for (const NamedDomain& d : gradient_domains()) {
     const Region region = Region::voi(d.domain);
-    for (const char* spec : {"iso", "constant", "radial", "levy", "cylinder", "periodic"}) {
+    for (const char* spec : {"iso", "constant", "radial", "levy", "cylinder", "periodic", "periodic-radial"}) {
       const Field field = make_field(spec, d.domain);
       const std::vector<Vec3> seeds = sample_seeds(d.domain, field, 150, 23);
       INFO("domain " << d.name);
-      for (int p : {2, 4}) check_gradient_of(region, LpEnergy(field, p), seeds, 37);
+      for (int p : {2, 4}) check_gradient_of(region, LpEnergy(field, p), seeds, 37, std::string(spec) + ", p = " + std::to_string(p));
     }
   }
 }
@@ -198,7 +153,7 @@ TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
       opt.max_iterations = 10;
       const std::vector<Vec3> seeds = optimise(sample_seeds(d.domain, field, 120, 29), region, field, opt).seeds;
       INFO("domain " << d.name);
-      check_gradient_of(region, LpEnergy(field, 4), seeds, 29);
+      check_gradient_of(region, LpEnergy(field, 4), seeds, 29, std::string(spec) + ", p = 4");
     }
   }
 }

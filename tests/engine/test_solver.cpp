@@ -2,6 +2,7 @@
 
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/engine/solver.hpp"

@@ -37,7 +37,7 @@ TEST_CASE("the kd-tree covers the box exactly with leaves of equal weight") {
   Box b;
   b.hi = Vec3(2, 1, 1);
   SplitOptions opt;
-  opt.max_depth = 3;
+  opt.max_depth = 4;
   opt.leaf_seeds = 100;
   opt.p = 4;
   const double s = 3.0 / (opt.p + 3);
@@ -90,7 +90,7 @@ TEST_CASE("cuts keep the leaves cube-like and stop at the leaf size") {
 
 TEST_CASE("invalid split options are rejected") {
   SplitOptions opt;
-  opt.max_depth = -1;
+  opt.max_depth = 0;
   CHECK_THROWS(opt.validate());
   opt.max_depth = 3;
   opt.leaf_seeds = 0;
@@ -104,4 +104,18 @@ TEST_CASE("the seed density of the Lp optimum is |det M|^(p/(p+3))") {
   const Field f = exponential_field();
   const Vec3 y(0.3, 0.2, 0.7);
   for (int p : {2, 4, 8}) CHECK(seed_density(f, y, p) == Approx(std::pow(f.density(y), 3.0 / (p + 3))).epsilon(1e-12));
+}
+
+TEST_CASE("depth counts the tree's levels as the paper does: 1 is a single leaf, d allows 2^(d-1) leaves") {
+  const Field f = exponential_field();
+  SplitOptions opt;
+  opt.leaf_seeds = 10;
+  opt.p = 4;
+  for (int depth : {1, 2, 3, 5}) {
+    opt.max_depth = depth;
+    const KdTree tree = split(Box{}, f, 10000, opt);
+    INFO("depth " << depth);
+    CHECK(tree.leaves().size() == std::size_t(1) << (depth - 1));
+    for (const KdNode& nd : tree.node) CHECK(nd.depth < depth);
+  }
 }

@@ -1,13 +1,17 @@
 #include <catch2/catch.hpp>
+#include <atomic>
 #include <random>
 #include <set>
 
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/levy_liu.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/merge/junction.hpp"
 #include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/merge/restricted_energy.hpp"
@@ -115,7 +119,7 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
   const Junction j = find_junction(box, seeds, 0, 0.5);
   const std::vector<double> before = cell_volumes(box, seeds);
   std::vector<Vec3> merged = seeds;
-  const MergeReport rep = merge_children(box, 0, 0.5, field, merged, solver, MergeOptions{});
+  const MergeReport rep = merge_children(box, 0, 0.5, LpModel(field), merged, solver, MergeOptions{});
   CHECK(rep.junction_seeds == static_cast<int>(j.moving.size()));
   CHECK(rep.energy_after < rep.energy_before);
   const std::vector<double> after = cell_volumes(box, merged);
@@ -136,7 +140,7 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
   std::vector<Vec3> rounds = seeds;
   MergeOptions three_rounds;
   three_rounds.rounds = 3;
-  merge_children(box, 0, 0.5, field, rounds, solver, three_rounds);
+  merge_children(box, 0, 0.5, LpModel(field), rounds, solver, three_rounds);
   const LpEnergy lp(field, 4);
   CHECK(evaluate(Region::of_box(box), lp, rounds).energy < evaluate(Region::of_box(box), lp, merged).energy);
   const std::vector<double> after3 = cell_volumes(box, rounds);
@@ -148,7 +152,7 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
 TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
   const Domain box = load_domain("box");
   const Field field = make_field("levy", box);
-  Options opt = hierarchical(400, 100, 2, 4);
+  Options opt = hierarchical(400, 100, 3, 4);
   opt.threads = 1;
   const Result one = mesh(box, field, opt);
   opt.threads = 2;
@@ -179,7 +183,7 @@ TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
 
 TEST_CASE("a hierarchical mesh of the torus tiles it after the clip") {
   const Domain torus = load_domain("torus");
-  const Options opt = hierarchical(500, 150, 3, 4);
+  const Options opt = hierarchical(500, 150, 4, 4);
   const Result r = mesh(torus, make_field("radial", torus), opt);
   CHECK(r.report.valid);
   CHECK(r.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
@@ -205,7 +209,7 @@ TEST_CASE("the density fall-off is 1 in the VOI and decays outside it") {
 TEST_CASE("hierarchical meshes with each pre-processing tile the torus") {
   const Domain torus = load_domain("torus");
   for (const char* pre : {"density", "none"}) {
-    Options opt = hierarchical(400, 150, 2, 2);
+    Options opt = hierarchical(400, 150, 3, 2);
     opt.hierarchical.preprocess = parse_preprocess(pre);
     const Result r = mesh(torus, make_field("iso", torus), opt);
     INFO(pre);
@@ -222,7 +226,7 @@ TEST_CASE("no seed is lost on the flat box of Fig. 5: every seed keeps its cell"
   opt.seeds = 1000;
   opt.solver.p = 4;
   opt.method = Method::Hierarchical;
-  opt.hierarchical.depth = 1;
+  opt.hierarchical.depth = 2;
   opt.hierarchical.leaf_seeds = 1;
   opt.hierarchical.preprocess = Preprocess::None;
   const Result r = mesh(flat, make_field("constant", flat), opt);
@@ -238,7 +242,7 @@ TEST_CASE("hierarchical: leaves and merges stop by the convergence tests and are
   opt.method = Method::Hierarchical;
   opt.seeds = 400;
   opt.hierarchical.leaf_seeds = 100;
-  opt.hierarchical.depth = 2;
+  opt.hierarchical.depth = 3;
   opt.solver.p = 4;
   const Result r = mesh(box, field, opt);
   CHECK(r.report.valid);
@@ -264,7 +268,7 @@ TEST_CASE("a time limit ends either method with status time_limit and a valid me
     opt.method = parse_method(method);
     opt.seeds = 400;
     opt.hierarchical.leaf_seeds = 100;
-    opt.hierarchical.depth = 2;
+    opt.hierarchical.depth = 3;
     opt.solver.p = 4;
     opt.time_limit = 1e-6;
     const Result r = mesh(box, field, opt);
@@ -280,7 +284,7 @@ TEST_CASE("both methods report progress, and stop when the callback says so") {
   Options opt;
   opt.seeds = 600;
   opt.hierarchical.leaf_seeds = 100;
-  opt.hierarchical.depth = 3;
+  opt.hierarchical.depth = 4;
   opt.solver.p = 4;
   SECTION("hierarchical: every leaf and merge, in order, with an estimate of the time left") {
     opt.method = Method::Hierarchical;
@@ -337,4 +341,68 @@ TEST_CASE("both methods report progress, and stop when the callback says so") {
     CHECK(r.report.status == Termination::Stopped);
     CHECK(r.report.valid);
   }
+}
+
+namespace {
+
+// The Lp-CVT model, counting what the optimisation asks of it.
+class CountingModel : public EnergyModel {
+ public:
+  explicit CountingModel(const Field& field) : inner_(field) {}
+  std::string name() const override { return "counting"; }
+  std::unique_ptr<CellEnergy> lloyd() const override {
+    ++lloyd_calls;
+    return std::make_unique<Counted>(inner_.lloyd(), cells);
+  }
+  mutable std::atomic<int> stage_calls{0}, lloyd_calls{0};
+  mutable std::atomic<long> cells{0};
+
+ protected:
+  std::unique_ptr<CellEnergy> make(int p, Derivatives d, Moments m) const override {
+    ++stage_calls;
+    return std::make_unique<Counted>(inner_.at(p, d, m), cells);
+  }
+
+ private:
+  struct Counted : CellEnergy {
+    Counted(std::unique_ptr<CellEnergy> e, std::atomic<long>& n) : energy(std::move(e)), count(n) {}
+    Cutting cutting() const override { return energy->cutting(); }
+    CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
+                            const Neighbours& neighbours, Vec3* cross) const override {
+      ++count;
+      return energy->integrate(i, seeds, pieces, neighbours, cross);
+    }
+    std::unique_ptr<CellEnergy> energy;
+    std::atomic<long>& count;
+  };
+  LpModel inner_;
+};
+
+}  // namespace
+
+TEST_CASE("the hierarchy's leaves and merges run the energy they are given") {
+  const Box box;
+  const Field field = make_field("constant", make_cube_grid(1));
+  HierarchyOptions h;
+  h.split.max_depth = 3;
+  h.split.leaf_seeds = 150;
+  h.split.p = 4;
+  h.solver.p = 4;
+  h.solver.lloyd_iterations = 3;
+  h.solver.max_iterations = 5;
+  const CountingModel counting(field);
+  const HierarchyResult a = optimise_hierarchy(box, field, counting, 600, h);
+  const HierarchyResult b = optimise_hierarchy(box, field, LpModel(field), 600, h);
+  CHECK(a.seeds == b.seeds);
+  // Each leaf: one Lloyd energy and one energy per p (2 and 4); each merge: one at p = 4.
+  CHECK(counting.lloyd_calls == a.report.leaves);
+  CHECK(counting.stage_calls == 2 * a.report.leaves + a.report.merges);
+  CHECK(a.report.leaves == 4);
+  CHECK(counting.cells > 0);
+}
+
+TEST_CASE("the Levy-Liu energy is refused by the hierarchy, whose leaves are boxes") {
+  const Domain cube = make_cube_grid(2);
+  const Field field = make_field("radial", cube);
+  CHECK_THROWS_AS(optimise_hierarchy(Box{}, field, LevyLiuModel(field, cube), 100, HierarchyOptions{}), InputError);
 }

@@ -31,6 +31,9 @@ namespace cvtmesh {
 enum class Method {
   Exact,         ///< the restricted diagram in the VOI at every step
   Hierarchical,  ///< kd-tree leaves and merges over the bounding box, one final clip (IV-D)
+  /// The baseline of V-A: the exact method's solver on the energy of Levy and
+  /// Liu, M constant in each VOI tetrahedron (engine/levy_liu.hpp).
+  LevyLiu,
 };
 /// Hierarchical method: what fills the bounding box B around the VOI (IV-D3).
 enum class Preprocess {
@@ -40,7 +43,7 @@ enum class Preprocess {
 };
 const char* to_string(Method m);
 const char* to_string(Preprocess p);
-/// "exact" or "hierarchical"; InputError naming the text otherwise.
+/// "exact", "hierarchical" or "levy-liu"; InputError naming the text otherwise.
 Method parse_method(const std::string& text);
 /// "seeds", "density" or "none"; InputError naming the text otherwise.
 Preprocess parse_preprocess(const std::string& text);
@@ -56,7 +59,7 @@ struct Progress {
 
 /// The hierarchical method's own settings (IV-D).
 struct HierarchicalOptions {
-  int depth = 8;                  ///< kd-tree depth limit
+  int depth = 8;                  ///< kd-tree levels at most: 1 is one leaf, d up to 2^(d-1) leaves
   int leaf_seeds = 1000;          ///< about this many seeds per leaf
   Preprocess preprocess = Preprocess::Seeds;
   double min_volume = 0.1;        ///< drop seeds whose clipped cell keeps less than this of its box cell

@@ -51,6 +51,10 @@ class ConvexCell {
   PlaneTag face_tag(int f) const { return face_tag_[f]; }
   const Plane& face_plane(int f) const { return face_plane_[f]; }
 
+  /// The VOI tetrahedron this piece was cut from (-1: none).
+  int source() const { return source_; }
+  void set_source(int tet) { source_ = tet; }
+
   double volume() const;
   Vec3 vertex_mean() const;
   Box bounding_box() const;
@@ -61,6 +65,7 @@ class ConvexCell {
   std::vector<int> begin_;  // face f is loop_[begin_[f], begin_[f+1])
   std::vector<Plane> face_plane_;
   std::vector<PlaneTag> face_tag_;
+  int source_ = -1;
 };
 
 }  // namespace cvtmesh

@@ -9,7 +9,7 @@
 #include <functional>
 #include <vector>
 
-#include "cvtmesh/engine/energy.hpp"
+#include "cvtmesh/engine/cell_energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/solver.hpp"
 
@@ -42,11 +42,11 @@ StageResult descend(std::vector<Vec3>& x, const Objective& objective, const Box&
                     const std::function<bool(const IterationRecord&)>& record, const Balls* balls = nullptr);
 
 /// The exact method's objective: f_CVT over the whole restricted diagram.
-Objective full_objective(const Region& region, const LpEnergy& energy);
+Objective full_objective(const Region& region, const CellEnergy& energy);
 
-/// Lloyd iterations on the density (p = 2, M = sqrt(rho) I): seeds move to
-/// their cells' centroids of mass.
-StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const Field& field,
+/// Lloyd iterations: seeds move to their cells' centroids of mass, the
+/// masses and moments of `density` (EnergyModel::lloyd).
+StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const CellEnergy& density,
                   const SolverOptions& options, double step_tolerance,
                   const std::function<bool(const IterationRecord&)>& record);
 

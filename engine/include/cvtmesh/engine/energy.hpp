@@ -31,36 +31,18 @@
 //   H_i = p (p-1) int_{V_i} M^T diag(r^(p-2)) M dy.
 // With M = I and p = 2 this is f_CVT^cent (eq. 3); with M = sqrt(rho) I, f_CVT^dens (eq. 4).
 #pragma once
+#include <memory>
+#include <string>
 #include <vector>
 
-#include "cvtmesh/engine/convex_cell.hpp"
+#include "cvtmesh/engine/cell_energy.hpp"
 #include "cvtmesh/engine/cubature.hpp"
-#include "cvtmesh/engine/delaunay.hpp"
 #include "cvtmesh/engine/field.hpp"
 
 namespace cvtmesh {
 
-/// Integrals over one restricted cell.
-struct CellIntegrals {
-  double energy = 0;
-  Vec3 gradient = Vec3::Zero();  ///< dE_i/dx_i (dE_i/dx_k go to the neighbours' slots)
-  Mat3 hessian = Mat3::Zero();  ///< eq. (6)
-  double volume = 0;
-  double mass = 0;              ///< int rho
-  Vec3 moment = Vec3::Zero();   ///< int rho y (Lloyd: centroid = moment / mass)
-  Vec3 centroid = Vec3::Zero(); ///< geometric centroid
-  Mat3 covariance = Mat3::Zero(); ///< int (y-c)(y-c)^T / volume (shape ratio), with Moments::Second
-};
-
-/// What integrate computes: everything; or the gradient of the total energy
-/// only, where integrate may fold dE_i/dx_k into dE_i/dx_i when their sum over
-/// the cells is unchanged (an isotropic uniform field at p = 2, whose facet
-/// terms cancel); or (Lloyd) the energy and moments alone.
-enum class Derivatives { Gradient, Total, None };
-/// Moments about the seed: the first (centroid), or also the second (covariance).
-enum class Moments { First, Second };
-
-class LpEnergy {
+/// E_i of eq. (5) under the continuous field M(y).
+class LpEnergy : public CellEnergy {
  public:
   /// p: even >= 2. The volume rule has degree p + margin (rounded up to odd):
   /// with margin 1 exact for a constant M, whose integrand has degree p.
@@ -70,12 +52,8 @@ class LpEnergy {
   int p() const { return p_; }
   const Field& field() const { return field_; }
 
-  /// seeds: all N seeds; pieces: seed i's restricted cell; neighbours: the
-  /// Delaunay adjacency of seeds. cross: count(i) slots in the order of
-  /// neighbours.begin(i), set to dE_i/dx_k (zero where k does not bound the
-  /// cell); may be null with Derivatives::None.
   CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                          const Neighbours& neighbours, Vec3* cross) const;
+                          const Neighbours& neighbours, Vec3* cross) const override;
 
  private:
   const Field& field_;
@@ -84,6 +62,31 @@ class LpEnergy {
   Moments moments_;
   SimplexRule volume_rule_;
   double isotropic_scale_ = 0;  ///< s where M^T M = s I everywhere and p = 2, else 0
+};
+
+/// E_i where M is constant on each piece of the cell: piece k's M and rho are
+/// sample[k]. Closed-form moments (exact), vertex terms for the derivatives,
+/// as LpEnergy integrates a uniform field.
+CellIntegrals integrate_piecewise_uniform(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
+                                          const FieldSample* sample, int p, Derivatives derivatives, Moments moments,
+                                          const Neighbours& neighbours, Vec3* cross);
+
+/// The continuous Lp-CVT energy of the paper: LpEnergy at every p, and
+/// Lloyd on the field's density.
+class LpModel : public EnergyModel {
+ public:
+  /// margin: the cubature's degree above p (see LpEnergy). Keeps a reference to field.
+  explicit LpModel(const Field& field, int margin = 1);
+  std::string name() const override { return "lp-cvt"; }
+  std::unique_ptr<CellEnergy> lloyd() const override;
+
+ protected:
+  std::unique_ptr<CellEnergy> make(int p, Derivatives derivatives, Moments moments) const override;
+
+ private:
+  const Field& field_;
+  Field density_;  // M = sqrt(rho) I (a uniform field has rho = 1: closed form)
+  int margin_;
 };
 
 }  // namespace cvtmesh

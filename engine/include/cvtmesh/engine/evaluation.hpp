@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "cvtmesh/engine/energy.hpp"
+#include "cvtmesh/engine/cell_energy.hpp"
 #include "cvtmesh/engine/region.hpp"
 
 namespace cvtmesh {
@@ -17,7 +17,8 @@ struct Evaluation {
   std::uint64_t topology = 0;      ///< hash of the Delaunay adjacency
 };
 
-/// seeds: N points. Evaluates the energy, gradient and per-cell integrals.
-Evaluation evaluate(const Region& region, const LpEnergy& energy, const std::vector<Vec3>& seeds);
+/// seeds: N points. Evaluates the energy, gradient and per-cell integrals,
+/// over cells cut as the energy asks (CellEnergy::cutting).
+Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds);
 
 }  // namespace cvtmesh

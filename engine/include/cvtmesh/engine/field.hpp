@@ -82,7 +82,7 @@ class Field {
 };
 
 /// A built-in field by spec: iso, constant, radial[:cx,cy,cz], levy, cylinder,
-/// periodic. `domain` supplies the default centre (its bounding-box centre).
+/// periodic, periodic-radial. `domain` supplies the default centre (its bounding-box centre).
 Field make_field(const std::string& spec, const Domain& domain);
 
 /// The density of seeds at the optimum of the Lp energy, up to a constant:

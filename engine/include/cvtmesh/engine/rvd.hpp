@@ -8,9 +8,12 @@
 //   outside (no piece); otherwise its pieces are the VOI tetrahedra it meets,
 //   each cut by its bisectors (faces on inner tetrahedron faces join pieces of
 //   the same cell).
+// - Cutting::Tetrahedra (an energy piecewise constant per VOI tetrahedron):
+//   every cell is cut into the VOI tetrahedra it meets, as boundary cells are.
 #pragma once
 #include <vector>
 
+#include "cvtmesh/engine/cell_energy.hpp"
 #include "cvtmesh/engine/convex_cell.hpp"
 #include "cvtmesh/engine/delaunay.hpp"
 #include "cvtmesh/engine/region.hpp"
@@ -20,9 +23,11 @@ namespace cvtmesh {
 class RestrictedDiagram {
  public:
   /// seeds: N points (kept by reference: they must outlive the diagram).
-  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds);
+  /// Cutting::Tetrahedra needs a VOI region (InputError otherwise).
+  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Cutting cutting = Cutting::Boundary);
   /// With the seeds' Delaunay neighbours already computed.
-  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours);
+  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours,
+                    Cutting cutting = Cutting::Boundary);
 
   const Neighbours& neighbours() const { return neighbours_; }
   const Region& region() const { return region_; }
@@ -35,10 +40,12 @@ class RestrictedDiagram {
  private:
   ConvexCell voronoi_cell(int i, const ConvexCell& start) const;
   bool touches_boundary(const ConvexCell& cell) const;
+  void split_by_tetrahedra(const ConvexCell& cell, std::vector<ConvexCell>& pieces) const;
 
   Region region_;
   const std::vector<Vec3>& seeds_;
   Neighbours neighbours_;
+  Cutting cutting_;
   ConvexCell start_;  // the polytope every cell is cut from
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cvtmesh/engine/cell_energy.hpp"
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/region.hpp"
 
@@ -53,7 +54,6 @@ struct SolverOptions {
   Descent descent = Descent::LBFGS;
   int memory = 7;             ///< L-BFGS pairs
   bool progressive = true;    ///< p = 2, 4, ..., target; else the target only
-  int cubature_margin = 1;
   /// Progress callback after every accepted iteration; returning false stops
   /// the solve there (status Stopped), with the seeds of that iteration.
   std::function<bool(const IterationRecord&)> on_iteration;
@@ -85,7 +85,10 @@ struct SolveResult {
   Termination status = Termination::Converged;
 };
 
-/// seeds: initial N points. Runs Lloyd then the progressive descent.
+/// seeds: initial N points. Runs Lloyd then the progressive descent of energy.
+SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const EnergyModel& energy,
+                     const SolverOptions& options);
+/// The same with the continuous Lp-CVT energy of field (LpModel).
 SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Field& field,
                      const SolverOptions& options);
 

@@ -55,8 +55,9 @@ struct HierarchyResult {
   HierarchyReport report;
 };
 
-/// total_seeds seeds over `box`, following field.
-HierarchyResult optimise_hierarchy(const Box& box, const Field& field, int total_seeds,
+/// total_seeds seeds over `box`: the split and the leaves' samples follow
+/// field's density; leaves and merges minimise `energy`.
+HierarchyResult optimise_hierarchy(const Box& box, const Field& field, const EnergyModel& energy, int total_seeds,
                                    const HierarchyOptions& options);
 
 }  // namespace cvtmesh

@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "cvtmesh/engine/field.hpp"
+#include "cvtmesh/engine/cell_energy.hpp"
 #include "cvtmesh/engine/solver.hpp"
 
 namespace cvtmesh {
@@ -32,10 +32,10 @@ struct MergeReport {
   Termination status = Termination::Converged;
 };
 
-/// seeds: both children's seeds, concatenated; updated in place. solver gives
-/// p, the cubature margin and the stopping tolerance; its deadline and
-/// on_iteration stop the descent (status time_limit or stopped).
-MergeReport merge_children(const Box& parent, int axis, double cut, const Field& field, std::vector<Vec3>& seeds,
-                           const SolverOptions& solver, const MergeOptions& options);
+/// seeds: both children's seeds, concatenated; updated in place. energy: what
+/// each cell integrates (at solver.p); solver gives the stopping tests; its
+/// deadline and on_iteration stop the descent (status time_limit or stopped).
+MergeReport merge_children(const Box& parent, int axis, double cut, const EnergyModel& energy,
+                           std::vector<Vec3>& seeds, const SolverOptions& solver, const MergeOptions& options);
 
 }  // namespace cvtmesh

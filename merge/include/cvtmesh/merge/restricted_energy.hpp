@@ -13,7 +13,7 @@
 #pragma once
 #include <vector>
 
-#include "cvtmesh/engine/energy.hpp"
+#include "cvtmesh/engine/cell_energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/merge/junction.hpp"
 
@@ -23,7 +23,7 @@ class RestrictedEnergy {
  public:
   /// seeds: all merged seeds (copied locally: only Vbar u V1 u V2 are kept).
   /// kappa: penalty stiffness; h: the length that scales it.
-  RestrictedEnergy(const Box& parent, const LpEnergy& energy, const std::vector<Vec3>& seeds,
+  RestrictedEnergy(const Box& parent, const CellEnergy& energy, const std::vector<Vec3>& seeds,
                    const Junction& junction, double kappa, double h);
 
   /// moving: m positions of Vbar. Energy, gradient (m) and eq. (6) blocks scaled by p_j.
@@ -33,7 +33,7 @@ class RestrictedEnergy {
 
  private:
   Box parent_;
-  const LpEnergy& energy_;
+  const CellEnergy& energy_;
   std::vector<Vec3> local_;  // Vbar first, then V1, then V2
   std::vector<Vec3> origin_;
   std::vector<double> radius_;

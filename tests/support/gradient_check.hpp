@@ -1,0 +1,65 @@
+// Central differences of an energy against the gradient it returns.
+#pragma once
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <string>
+#include <vector>
+
+#include "cvtmesh/engine/cell_energy.hpp"
+#include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/rvd.hpp"
+
+namespace cvtmesh::test {
+
+// The energy of seed i's cell and its neighbours' (the only cells that move
+// with x_i), so that rounding in the other cells does not swamp the difference.
+inline double local_energy(const Region& region, const CellEnergy& e, const std::vector<Vec3>& seeds, int i,
+                    const Neighbours& nb) {
+  const RestrictedDiagram rvd(region, seeds, e.cutting());
+  std::vector<ConvexCell> pieces;
+  std::vector<Vec3> cross(rvd.neighbours().index.size());
+  double sum = 0;
+  auto add = [&](int c) {
+    rvd.cell(c, pieces);
+    sum += e.integrate(c, seeds, pieces, rvd.neighbours(), cross.data() + rvd.neighbours().offset[c]).energy;
+  };
+  add(i);
+  for (const int* k = nb.begin(i); k != nb.end(i); ++k) add(*k);
+  return sum;
+}
+
+// Central differences of the local energy. The cubature energy is smooth
+// while each cell keeps its combinatorics; a step of 1e-6 of the cell size
+// stays within that (larger steps may cross a bisector sweeping over a VOI
+// vertex, where the fan of the piece changes).
+inline double local_difference(const Region& region, const CellEnergy& e, std::vector<Vec3> seeds, int i, int j, double h,
+                        const Neighbours& nb) {
+  const double x = seeds[i][j];
+  seeds[i][j] = x + h;
+  const double fp = local_energy(region, e, seeds, i, nb);
+  seeds[i][j] = x - h;
+  const double fm = local_energy(region, e, seeds, i, nb);
+  return (fp - fm) / (2 * h);
+}
+
+// |fd - g| <= tolerance max(|g|, 1e-3 max |g|) for every coordinate of every
+// `stride`-th seed: the gradient is that of the energy that is computed.
+inline void check_gradient_of(const Region& region, const CellEnergy& e, const std::vector<Vec3>& seeds, int stride,
+                              const std::string& label, double tolerance = 1e-5) {
+  const Evaluation ev = evaluate(region, e, seeds);
+  const Neighbours nb = delaunay_neighbours(seeds);
+  double scale = 0;
+  for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
+  const double h = 1e-6 * std::cbrt(region.volume() / seeds.size());
+  for (int i = 0; i < static_cast<int>(seeds.size()); i += stride)
+    for (int j = 0; j < 3; ++j) {
+      const double fd = local_difference(region, e, seeds, i, j, h, nb);
+      INFO(label << ", seed " << i << ", coordinate " << j << ": fd "
+                    << std::setprecision(12) << fd << ", gradient " << ev.gradient[i][j] << ", scale " << scale);
+      CHECK(std::abs(fd - ev.gradient[i][j]) <= tolerance * std::max(std::abs(ev.gradient[i][j]), 1e-3 * scale));
+    }
+}
+
+}  // namespace cvtmesh::test
