@@ -22,6 +22,8 @@ struct Args {
   int hier_lloyd_iter = -1;   ///< depths: its --lloyd-iter
   int hier_merge_iter = -1;   ///< depths: its --merge-iter
   int leaf_seeds = 0;         ///< depths: the hierarchical method's --leaf-seeds (0: the default)
+  int table_repeats = 3;      ///< table3, table4: runs per measurement, the median is reported
+  std::string out_dir;        ///< table3, table4, quick: where the JSON, meshes and pictures go (default: .)
 };
 
 template <class F>
@@ -40,5 +42,7 @@ nlohmann::json core(const Args& args);
 nlohmann::json iso(const Args& args);
 nlohmann::json flatbox(const Args& args);
 nlohmann::json depths(const Args& args);
+/// table3, table4 or quick: the paper's Tables III and IV, each measurement a process of its own.
+nlohmann::json tables(const std::string& suite, const Args& args);
 
 }  // namespace cvtmesh::bench

@@ -1,5 +1,5 @@
 // cvtmesh-bench flatbox: Fig. 5 and Tables I-II. A flat box, one cutting
-// plane (depth 1), constant anisotropy of ratio 2: gradient-norm and shape-ratio
+// plane (depth 2), constant anisotropy of ratio 2: gradient-norm and shape-ratio
 // statistics and energies of the hierarchical result before and after the
 // junction re-optimisation, and of the exact method, side by side.
 #include <algorithm>

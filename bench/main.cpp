@@ -23,6 +23,16 @@ int main(int argc, char** argv) {
   depths->add_option("--hier-lloyd-iter", args.hier_lloyd_iter, "the hierarchical runs' --lloyd-iter");
   depths->add_option("--hier-merge-iter", args.hier_merge_iter, "the hierarchical runs' --merge-iter");
   depths->add_option("--leaf-seeds", args.leaf_seeds, "the hierarchical runs' --leaf-seeds (default: cvtmesh's)");
+  CLI::App* table3 = app.add_subcommand("table3", "Table III: TR, TC, BD at N = 100,000; LL, exact, H8; ratios and pictures");
+  CLI::App* table4 = app.add_subcommand("table4", "Table IV: cube20, radial/constant/periodic, N = 10,000; LL, H1, H4");
+  CLI::App* quick = app.add_subcommand("quick", "Tables III and IV at N = 500 and 300, one run each");
+  for (CLI::App* sub : {table3, table4, quick}) {
+    sub->add_option("--seeds", args.seeds, "number of seeds (default: the table's)");
+    sub->add_option("--threads", args.threads, "threads (default 2)");
+    sub->add_option("--out-dir", args.out_dir, "where the JSON, the meshes and the pictures go (default: .)");
+  }
+  for (CLI::App* sub : {table3, table4})
+    sub->add_option("--repeats", args.table_repeats, "runs per measurement, the median is reported")->capture_default_str();
   for (CLI::App* sub : {core, iso, flat, depths}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the benchmark's)");
     sub->add_option("--p", args.p, "the power p (default: the benchmark's)");
@@ -35,15 +45,18 @@ int main(int argc, char** argv) {
     std::cerr << "cvtmesh-bench: error: iteration counts must be >= 0\n";
     return 2;
   }
-  if (args.repeats < 1) {
+  if (args.repeats < 1 || args.table_repeats < 1) {
     std::cerr << "cvtmesh-bench: error: --repeats must be >= 1\n";
     return 2;
   }
   try {
-    const nlohmann::json out = *core ? cvtmesh::bench::core(args)
-                               : *iso  ? cvtmesh::bench::iso(args)
-                               : *flat ? cvtmesh::bench::flatbox(args)
-                                       : cvtmesh::bench::depths(args);
+    const nlohmann::json out = *core     ? cvtmesh::bench::core(args)
+                               : *iso    ? cvtmesh::bench::iso(args)
+                               : *flat   ? cvtmesh::bench::flatbox(args)
+                               : *table3 ? cvtmesh::bench::tables("table3", args)
+                               : *table4 ? cvtmesh::bench::tables("table4", args)
+                               : *quick  ? cvtmesh::bench::tables("quick", args)
+                                         : cvtmesh::bench::depths(args);
     std::cout << out.dump(2) << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "cvtmesh-bench: error: " << e.what() << "\n";

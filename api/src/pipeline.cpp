@@ -9,6 +9,7 @@
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/kdtree/vegas.hpp"
+#include "cvtmesh/merge/boundary_polish.hpp"
 #include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/conformity.hpp"
@@ -61,8 +62,21 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
     };
   const HierarchyResult hr = optimise_hierarchy(box, falloff, LpModel(falloff), total, h);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Vec3> kept = drop_low_volume_seeds(domain, box, hr.seeds, options.hierarchical.min_volume, report.removed_seeds);
+  // The box held more seeds than asked for (pre-processing), and cells on the
+  // VOI's boundary keep part of theirs: the N that keep the most are the mesh.
+  std::vector<Vec3> kept = drop_low_volume_seeds(domain, box, hr.seeds, options.hierarchical.min_volume,
+                                                 report.removed_seeds, static_cast<std::size_t>(options.seeds));
   const double post = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Where the clip cut cells or dropped seeds, the boundary cells are re-optimised in the VOI.
+  const auto t1 = std::chrono::steady_clock::now();
+  if (report.removed_seeds > 0 || domain.volume() < box.volume() * (1 - 1e-9)) {
+    const PolishReport polish = polish_boundary(domain, LpModel(field), kept, options.solver);
+    report.polish_seeds = polish.moving_seeds;
+    report.polish_iterations = polish.iterations;
+    report.polish_evaluations = polish.evaluations;
+    report.polish_status = polish.status;
+  }
+  const double polished = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   report.bounding_box_seeds = total;
   report.leaves = hr.report.leaves;
   report.merges = hr.report.merges;
@@ -72,6 +86,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   report.merge_iterations = hr.report.merge_iterations;
   report.merge_evaluations = hr.report.merge_evaluations;
   report.status = hr.report.status;
+  if (report.status == Termination::Converged) report.status = report.polish_status;
   auto count = [](std::vector<std::pair<std::string, int>>& tally, Termination t) {
     for (auto& [name, n] : tally)
       if (name == to_string(t)) return void(++n);
@@ -85,7 +100,8 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
                           {"leaves", hr.report.leaves_seconds},
                           {"merges", hr.report.merges_seconds},
                           {"optimise_wall", hr.report.optimise_wall_seconds},
-                          {"postprocess", post}};
+                          {"postprocess", post},
+                          {"polish", polished}};
   return kept;
 }
 
@@ -208,8 +224,8 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.merged_boundary_faces = out.mesh.merged_boundary_faces;
   r.merge_volume = out.mesh.merge_volume;
   r.valid = check.valid;
-  r.iterations = solved.iterations + r.leaf_iterations + r.merge_iterations;
-  r.evaluations = solved.evaluations + r.leaf_evaluations + r.merge_evaluations + 1;
+  r.iterations = solved.iterations + r.leaf_iterations + r.merge_iterations + r.polish_iterations;
+  r.evaluations = solved.evaluations + r.leaf_evaluations + r.merge_evaluations + r.polish_evaluations + 1;
   if (whole_voi) {
     r.status = solved.status;
     r.stages = std::move(solved.stages);

@@ -44,6 +44,8 @@ std::string report_json(const Report& r) {
     j["stage_evaluations"] = {{"leaves", r.leaf_evaluations}, {"merges", r.merge_evaluations}};
     for (const auto& [status, n] : r.leaf_status) j["leaf_status"][status] = n;
     for (const auto& [status, n] : r.merge_status) j["merge_status"][status] = n;
+    j["polish"] = {{"seeds", r.polish_seeds}, {"iterations", r.polish_iterations},
+                   {"evaluations", r.polish_evaluations}, {"status", to_string(r.polish_status)}};
   }
   for (const QualityStat& q : r.quality) j["quality"][q.name] = {{"mean", q.mean}, {"min", q.min}, {"max", q.max}};
   j["boundary_merge"] = {{"faces_merged", r.merged_boundary_faces}, {"volume_change", r.merge_volume}};
@@ -54,7 +56,8 @@ std::string report_json(const Report& r) {
                    {"max_shift", r.cleaning.max_shift}};
   j["history"] = nlohmann::json::array();
   for (const auto& h : r.history)
-    j["history"].push_back({{"seconds", h.seconds}, {"energy", h.energy}, {"stage", to_string(h.stage)}, {"p", h.p}});
+    j["history"].push_back({{"seconds", h.seconds}, {"energy", h.energy}, {"stage", to_string(h.stage)}, {"p", h.p},
+                            {"refreshed", h.refreshed}});
   return j.dump(2) + "\n";
 }
 

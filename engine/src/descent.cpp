@@ -278,13 +278,14 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
     x += step;
     g = std::move(g_new);
     ev = std::move(accepted.ev);
-    if (ev.topology != h0_topology) {  // refresh the preconditioner (eq. 6)
+    const bool refresh = ev.topology != h0_topology;
+    if (refresh) {  // the preconditioner (eq. 6)
       h0 = inverse_blocks(ev);
       h0_topology = ev.topology;
     }
     ++result.iterations;
     const double disp = max_block_norm(step);
-    if (!record({Stage::Descent, p, it, 0, ev.energy, gradient_norm(g), disp})) {
+    if (!record({Stage::Descent, p, it, 0, ev.energy, gradient_norm(g), disp, refresh})) {
       result.status = Termination::Stopped;
       break;
     }

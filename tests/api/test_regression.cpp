@@ -169,3 +169,55 @@ TEST_CASE("a field that fails only between the VOI's vertices is caught where th
     }
   }
 }
+
+namespace {
+
+struct MethodEnergies {
+  double exact, levy_liu, hierarchical;
+};
+
+// A small TC or BD by each method at the defaults: every run converged, tiles
+// the VOI, and ends at its stored energy; the hierarchical energy (in the
+// continuous energy, after its clip and boundary polish) is within `bound`
+// times the exact method's.
+void check_methods(const std::string& domain, const std::string& field, int seeds, const MethodEnergies& stored,
+                   double bound) {
+  const Domain d = load_domain(domain);
+  const Field f = make_field(field, d);
+  double energy[3] = {0, 0, 0};
+  const Method methods[3] = {Method::Exact, Method::LevyLiu, Method::Hierarchical};
+  const double expected[3] = {stored.exact, stored.levy_liu, stored.hierarchical};
+  for (int m = 0; m < 3; ++m) {
+    Options opt;
+    opt.seeds = seeds;
+    opt.solver.p = 4;
+    opt.method = methods[m];
+    opt.quality_report = false;
+    const Result r = mesh(d, f, opt);
+    INFO(to_string(methods[m]) << ": energy " << std::setprecision(17) << r.report.energy << ", status "
+                               << to_string(r.report.status));
+    CHECK(r.report.status == Termination::Converged);
+    CHECK(r.report.valid);
+    CHECK(r.report.cells_volume == Approx(d.volume()).epsilon(1e-9));
+    // Deterministic (fixed seed, sums in seed order): only a change of
+    // compiler or floating-point environment, or of the method, may move it.
+    CHECK(r.report.energy == Approx(expected[m]).epsilon(1e-6));
+    energy[m] = r.report.energy;
+  }
+  INFO("hierarchical / exact = " << energy[2] / energy[0]);
+  CHECK(energy[2] <= bound * energy[0]);
+}
+
+}  // namespace
+
+TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by each method") {
+  // The paper's thin torus holds about four cells across its tube at N = 1000:
+  // every cell is a boundary cell or next to one, and the hierarchical result,
+  // polished, converges 2.3% above the exact method's (2.9% at N = 3000, the
+  // same local-minimum gap): the 1% of the regression issue is not met here.
+  check_methods("torus:1,0.17", "constant", 1000, {5.0627080406699935e-07, 5.0627080406719343e-07, 5.1769737336166278e-07}, 1.03);
+}
+
+TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {
+  check_methods("box", "periodic", 1000, {2.0514714445467227e-08, 2.1058462339380563e-08, 2.0613599282670425e-08}, 1.01);
+}

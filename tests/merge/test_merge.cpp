@@ -11,6 +11,7 @@
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/merge/boundary_polish.hpp"
 #include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/merge/junction.hpp"
 #include "cvtmesh/merge/merge.hpp"
@@ -188,7 +189,9 @@ TEST_CASE("a hierarchical mesh of the torus tiles it after the clip") {
   CHECK(r.report.valid);
   CHECK(r.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
   CHECK(r.report.bounding_box_seeds > 500);  // pre-processing filled the box
-  CHECK(r.report.cells >= 400);
+  // The seeds that keep the most of their cells in the torus, N of them.
+  CHECK(r.report.cells == 500);
+  CHECK(r.report.removed_seeds == r.report.bounding_box_seeds - 500);
 }
 
 TEST_CASE("the density fall-off is 1 in the VOI and decays outside it") {
@@ -405,4 +408,49 @@ TEST_CASE("the Levy-Liu energy is refused by the hierarchy, whose leaves are box
   const Domain cube = make_cube_grid(2);
   const Field field = make_field("radial", cube);
   CHECK_THROWS_AS(optimise_hierarchy(Box{}, field, LevyLiuModel(field, cube), 100, HierarchyOptions{}), InputError);
+}
+
+TEST_CASE("the boundary polish: its gradient matches central differences, it lowers the energy, interior seeds stay") {
+  const Domain torus = load_domain("torus");
+  const Region region = Region::voi(torus);
+  for (const char* spec : {"constant", "radial"}) {
+    const Field field = make_field(spec, torus);
+    const std::vector<Vec3> seeds = sample_seeds(torus, field, 1200, 13);
+    const std::vector<int> moving = boundary_seeds(torus, seeds);
+    REQUIRE(!moving.empty());
+    REQUIRE(moving.size() < seeds.size());
+    const LpEnergy energy(field, 4);
+    const Objective f = boundary_objective(torus, energy, seeds, moving);
+    std::vector<Vec3> x;
+    for (int i : moving) x.push_back(seeds[i]);
+    const Evaluation ev = f(x);
+    double scale = 0;
+    for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
+    const double h = 1e-6 * std::cbrt(torus.volume() / seeds.size());
+    // The radial field is integrated by cubature on the torus's boundary pieces: a few seeds only.
+    const std::size_t stride = std::string(spec) == "radial" ? x.size() / 2 : 97;
+    for (std::size_t m = 0; m < x.size(); m += stride)
+      for (int j = 0; j < 3; ++j) {
+        std::vector<Vec3> a = x, b = x;
+        a[m][j] += h;
+        b[m][j] -= h;
+        const double fd = (f(a).energy - f(b).energy) / (2 * h);
+        INFO(spec << ", moving seed " << m << ", coordinate " << j << ": fd " << fd << ", gradient " << ev.gradient[m][j]);
+        CHECK(std::abs(fd - ev.gradient[m][j]) <= 1e-5 * std::max(std::abs(ev.gradient[m][j]), 1e-3 * scale));
+      }
+    SolverOptions solver;
+    solver.p = 4;
+    solver.max_iterations = 8;
+    std::vector<Vec3> polished = seeds;
+    const PolishReport rep = polish_boundary(torus, LpModel(field), polished, solver);
+    CHECK(rep.moving_seeds == static_cast<int>(moving.size()));
+    CHECK(rep.energy_after < rep.energy_before);
+    // The whole energy falls by as much: only the summed cells change.
+    const double before = evaluate(region, energy, seeds).energy, after = evaluate(region, energy, polished).energy;
+    CHECK(before - after == Approx(rep.energy_before - rep.energy_after).epsilon(1e-6));
+    std::vector<char> moves(seeds.size(), 0);
+    for (int i : moving) moves[i] = 1;
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+      if (!moves[i]) CHECK(polished[i] == seeds[i]);
+  }
 }

@@ -129,9 +129,12 @@ struct Report {
   CleanReport cleaning;
   // Hierarchical method only:
   int leaves = 0, merges = 0, junction_seeds = 0, removed_seeds = 0, bounding_box_seeds = 0;
-  std::vector<std::pair<std::string, double>> stage_seconds;  ///< split, leaves, merges, postprocess
+  std::vector<std::pair<std::string, double>> stage_seconds;  ///< split, leaves, merges, postprocess, polish
   int leaf_iterations = 0, leaf_evaluations = 0, merge_iterations = 0, merge_evaluations = 0;
   std::vector<std::pair<std::string, int>> leaf_status, merge_status;  ///< counts by status
+  /// The boundary cells re-optimised in the VOI after the clip (merge/boundary_polish.hpp).
+  int polish_seeds = 0, polish_iterations = 0, polish_evaluations = 0;
+  Termination polish_status = Termination::Converged;
 };
 
 struct Result {

@@ -33,6 +33,8 @@ struct IterationRecord {
   double energy = 0;  ///< at the configuration reached (f_dens for Lloyd)
   double grad_norm = 0;
   double displacement = 0;  ///< max_i |x_i^new - x_i^old|
+  /// The eq. (6) preconditioner was rebuilt after this iteration (the Delaunay topology changed).
+  bool refreshed = false;
 };
 
 struct SolverOptions {

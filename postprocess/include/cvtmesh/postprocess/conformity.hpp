@@ -19,10 +19,13 @@ namespace cvtmesh {
 /// The returned field refers to `field`, which must outlive it.
 Field density_falloff(const Field& field, const Domain& voi, double length, double floor = 1e-3);
 
-/// seeds: N points optimised over box. Keeps seed i when its cell clipped by
+/// seeds: points optimised over box. Keeps seed i when its cell clipped by
 /// the VOI keeps at least `threshold` of the volume its cell has in the box
-/// (a relative test: cells are small where rho is large). removed: how many were dropped.
+/// (a relative test: cells are small where rho is large), and of those at most
+/// `at_most`, the ones that keep the largest fractions (ties by index), in
+/// their order. removed: how many were dropped.
 std::vector<Vec3> drop_low_volume_seeds(const Domain& voi, const Box& box, const std::vector<Vec3>& seeds,
-                                        double threshold, int& removed);
+                                        double threshold, int& removed,
+                                        std::size_t at_most = static_cast<std::size_t>(-1));
 
 }  // namespace cvtmesh
