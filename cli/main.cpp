@@ -68,6 +68,7 @@ struct RunArgs {
          gradient_tolerance = SolverOptions{}.gradient_tolerance,
          warm_start_tolerance = SolverOptions{}.warm_start_tolerance;
   bool quiet = false;
+  bool euclidean_lloyd = false;
   bool ascii = false;
   bool memory_check = true;
   bool quality = true;
@@ -143,6 +144,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.solver.p = a.p;
   opt.solver.max_iterations = a.max_iter;
   opt.solver.lloyd_iterations = a.lloyd_iter;
+  opt.solver.lloyd_in_metric = !a.euclidean_lloyd;
   opt.solver.tolerance = a.tolerance;
   opt.solver.energy_tolerance = a.energy_tolerance;
   opt.solver.gradient_tolerance = a.gradient_tolerance;
@@ -304,6 +306,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--seed", ra.seed, "random seed of the initial sampling")->capture_default_str();
   run_cmd->add_option("--max-iter", ra.max_iter, "iterations per descent stage at most (a safety net)")->capture_default_str();
   run_cmd->add_option("--lloyd-iter", ra.lloyd_iter, "Lloyd iterations before the descent")->capture_default_str();
+  run_cmd->add_flag("--euclidean-lloyd", ra.euclidean_lloyd,
+                    "Lloyd on the Euclidean cells even where the anisotropy is uniform (by default it "
+                    "iterates on the cells of its metric, which start the descent from stretched cells)");
   run_cmd->add_option("--energy-tolerance", ra.energy_tolerance,
                       "a stage converges when its energy falls by less than this (relative) per iteration over "
                       "the last 10; 0 disables the test")

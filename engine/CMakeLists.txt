@@ -20,6 +20,7 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/evaluation.cpp
   src/sampling.cpp
   src/descent.cpp
+  src/metric_lloyd.cpp
   src/solver.cpp
   src/seeds_io.cpp
   src/atomic_file.cpp)

@@ -22,7 +22,8 @@ cvtmesh_test(test_engine
   engine/test_rvd.cpp
   engine/test_energy.cpp
   engine/test_levy_liu.cpp
-  engine/test_solver.cpp)
+  engine/test_solver.cpp
+  engine/test_metric_lloyd.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_postprocess)
 cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp postprocess/test_polymesh_io.cpp

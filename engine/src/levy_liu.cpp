@@ -1,4 +1,5 @@
 #include "cvtmesh/engine/levy_liu.hpp"
+#include "cvtmesh/engine/metric_lloyd.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -53,7 +54,7 @@ std::unique_ptr<CellEnergy> LevyLiuModel::make(int p, Derivatives derivatives, M
   return std::make_unique<PiecewiseEnergy>(std::move(by_tet), p, derivatives, moments);
 }
 
-std::unique_ptr<CellEnergy> LevyLiuModel::lloyd() const {
+std::unique_ptr<CellEnergy> LevyLiuModel::lloyd(const Mat3&) const {
   std::vector<FieldSample> by_tet;
   by_tet.reserve(centroid_.size());
   for (const Vec3& c : centroid_) {
@@ -61,6 +62,12 @@ std::unique_ptr<CellEnergy> LevyLiuModel::lloyd() const {
     by_tet.push_back({rho, std::sqrt(rho) * Mat3::Identity()});
   }
   return std::make_unique<PiecewiseEnergy>(std::move(by_tet), 2, Derivatives::None, Moments::First);
+}
+
+std::optional<Mat3> LevyLiuModel::lloyd_metric(const Region&) const {
+  if (field_.varies()) return std::nullopt;
+  const Mat3 M = field_.sample(Vec3::Zero(), 2).M;
+  return metric_root(M.transpose() * M);
 }
 
 void LevyLiuModel::check(const Region& region) const {

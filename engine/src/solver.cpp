@@ -7,6 +7,7 @@
 
 #include "cvtmesh/engine/descent.hpp"
 #include "cvtmesh/engine/energy.hpp"
+#include "cvtmesh/engine/metric_lloyd.hpp"
 
 namespace cvtmesh {
 
@@ -86,8 +87,12 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Energy
   };
   SolverOptions warm = options;
   warm.energy_tolerance = options.warm_start_tolerance;
-  if (options.lloyd_iterations > 0)
-    add(Stage::Lloyd, 2, lloyd(seeds, region, *model.lloyd(), warm, step_tol, record));
+  if (options.lloyd_iterations > 0) {
+    const std::optional<Mat3> L = options.lloyd_in_metric ? model.lloyd_metric(region) : std::nullopt;
+    add(Stage::Lloyd, 2,
+        L ? lloyd_in_metric(seeds, region, *L, *model.lloyd(*L), warm, step_tol, record)
+          : lloyd(seeds, region, *model.lloyd(Mat3::Identity()), warm, step_tol, record));
+  }
   auto halted = [&] { return result.status == Termination::Stopped || result.status == Termination::TimeLimit; };
   for (int p = options.progressive ? 2 : options.p; p <= options.p && !halted(); p += 2) {
     const std::unique_ptr<CellEnergy> energy = model.at(p, Derivatives::Total);

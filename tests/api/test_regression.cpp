@@ -49,11 +49,12 @@ void check_run(const Result& r, const Domain& d) {
 // into tetrahedra from the seed and the feet of its faces (the torus's radial
 // field varies: it moved from 0.00014565655455213607, +6e-6), then the box's
 // tetrahedra (a grid instead of TetGen's quality mesh: other initial seeds;
-// 4.4985587520001388e-06 before, still far from converged after 15 iterations).
+// 4.4985587520001388e-06 before, still far from converged after 15 iterations),
+// then Lloyd in the metric of the uniform anisotropy (4.6732096255727443e-06 before).
 // Tolerance 1e-6 relative: the pipeline is deterministic (fixed seed, sums in
 // seed order), so only a change of compiler or of floating-point environment
 // may move it, and such a change should be looked at.
-constexpr double REGRESSION_BOX_ENERGY = 4.6732096255727443e-06;
+constexpr double REGRESSION_BOX_ENERGY = 4.4406614849197102e-06;
 constexpr double REGRESSION_TORUS_ENERGY = 0.000145664566271563;
 
 // Runs the stored case and compares its final energy with the stored value.
@@ -213,9 +214,10 @@ void check_methods(const std::string& domain, const std::string& field, int seed
 TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by each method") {
   // The paper's thin torus holds about four cells across its tube at N = 1000:
   // every cell is a boundary cell or next to one, and the hierarchical result,
-  // polished, converges 2.3% above the exact method's (2.9% at N = 3000, the
-  // same local-minimum gap): the 1% of the regression issue is not met here.
-  check_methods("torus:1,0.17", "constant", 1000, {5.0627080406699935e-07, 5.0627080406719343e-07, 5.1769737336166278e-07}, 1.03);
+  // polished, converges 1.2% above the exact method's (2.3% before Lloyd ran
+  // in the constant anisotropy's metric): the 1% of the regression issue is
+  // not met here.
+  check_methods("torus:1,0.17", "constant", 1000, {4.8838226128157618e-07, 4.883822612855135e-07, 4.9444028375069533e-07}, 1.02);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {

@@ -113,6 +113,19 @@ TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu") {
   CHECK(json.find("\"status\": \"converged\"") != std::string::npos);
 }
 
+TEST_CASE("--euclidean-lloyd keeps Lloyd on the Euclidean cells of a uniform anisotropy") {
+  // At N = 1000 the metric's start ends 4-13% lower over random seeds 1-5 (at
+  // N = 300 the two are within the spread of local minima).
+  const std::string common = "run --quiet --domain box --field constant --p 4 --seeds 1000 --out \"\" --seeds-out ";
+  const std::string metric = scratch("metric.xyz"), euclidean = scratch("euclidean.xyz");
+  const Outcome a = run(common + metric), b = run(common + euclidean + " --euclidean-lloyd");
+  REQUIRE(a.code == 0);
+  REQUIRE(b.code == 0);
+  CHECK(slurp(metric) != slurp(euclidean));
+  auto energy = [](const Outcome& o) { return std::stod(o.out.substr(o.out.find("energy ") + 7)); };
+  CHECK(energy(a) < energy(b));
+}
+
 TEST_CASE("bad input exits with code 2 and one clear line") {
   check_rejected("--domain /tmp/cvtmesh_no_such_file.mesh", "cannot open");
   check_rejected("--domain " + write_file("bad.mesh", "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n"),

@@ -353,10 +353,11 @@ class CountingModel : public EnergyModel {
  public:
   explicit CountingModel(const Field& field) : inner_(field) {}
   std::string name() const override { return "counting"; }
-  std::unique_ptr<CellEnergy> lloyd() const override {
+  std::unique_ptr<CellEnergy> lloyd(const Mat3& L) const override {
     ++lloyd_calls;
-    return std::make_unique<Counted>(inner_.lloyd(), cells);
+    return std::make_unique<Counted>(inner_.lloyd(L), cells);
   }
+  std::optional<Mat3> lloyd_metric(const Region& region) const override { return inner_.lloyd_metric(region); }
   mutable std::atomic<int> stage_calls{0}, lloyd_calls{0};
   mutable std::atomic<long> cells{0};
 

@@ -15,6 +15,7 @@
 // hierarchy and the command line do not know which one they run.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,8 +76,16 @@ class EnergyModel {
     return make(p, derivatives, moments);
   }
   /// Lloyd's warm start: the cells' masses and moments of the density
-  /// (p = 2, M = sqrt(rho) I, eq. 4), Derivatives::None.
-  virtual std::unique_ptr<CellEnergy> lloyd() const = 0;
+  /// (p = 2, M = sqrt(rho) I, eq. 4), Derivatives::None, as a function of the
+  /// point L y of the space where Lloyd runs (see lloyd_metric; the identity
+  /// for the seeds' own space).
+  virtual std::unique_ptr<CellEnergy> lloyd(const Mat3& L) const = 0;
+  /// The metric L^T L whose Voronoi cells Lloyd iterates on over `region`, as
+  /// its root L (metric_lloyd.hpp); nullopt for the Euclidean cells.
+  virtual std::optional<Mat3> lloyd_metric(const Region& region) const {
+    (void)region;
+    return std::nullopt;
+  }
   /// Throws InputError when this energy cannot be integrated over `region`.
   virtual void check(const Region& region) const { (void)region; }
 

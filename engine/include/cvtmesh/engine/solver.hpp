@@ -40,6 +40,9 @@ struct IterationRecord {
 struct SolverOptions {
   int p = 2;                 ///< target power, even >= 2
   int lloyd_iterations = 20; ///< 0 skips Lloyd
+  /// Lloyd on the cells of the energy's metric where it has one (a uniform
+  /// anisotropy, EnergyModel::lloyd_metric), else on the Euclidean cells.
+  bool lloyd_in_metric = true;
   int max_iterations = 1000; ///< per descent stage, a safety net
   /// A stage has converged when the first of three tests holds (caps are a safety net):
   /// - energy: over the last `window` iterations it fell by at most
