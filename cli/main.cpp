@@ -139,7 +139,12 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.clean.sliver_face = a.sliver_face;
   opt.clean.tiny_edge = a.tiny_edge;
   opt.clean.max_shift = a.max_shift;
-  opt.boundary.max_skewness = a.boundary_skewness;
+  // An OpenFOAM case passes checkMesh at the defaults: skewed boundary faces
+  // are merged unless the limit was given, or welding (which excludes it) was asked for.
+  const bool welding = a.sliver_face > 0 || a.tiny_edge > 0;
+  opt.boundary.max_skewness = cmd.count("--boundary-skewness") || a.openfoam.empty() || welding
+                                  ? a.boundary_skewness
+                                  : BoundaryMerge::openfoam_skewness;
   opt.boundary.feature_angle = a.feature_angle;
   opt.solver.p = a.p;
   opt.solver.max_iterations = a.max_iter;
@@ -297,9 +302,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--boundary-skewness", ra.boundary_skewness,
                       "merge boundary faces more skewed than this (checkMesh's measure; it fails above 4) with a "
-                      "neighbouring boundary face of their cell across a bend of the surface, e.g. 2.5 (0 = keep "
-                      "planar faces)")
-      ->capture_default_str();
+                      "neighbouring boundary face of their cell across a bend of the surface (0 = keep planar "
+                      "faces; default 2.5 with --openfoam unless welding, else 0)");
   run_cmd->add_option("--feature-angle", ra.feature_angle, "--boundary-skewness: only across bends of at most this angle (degrees)")
       ->capture_default_str();
   run_cmd->add_option("--threads", ra.threads, "worker threads (0 = all cores)")->capture_default_str();

@@ -52,23 +52,24 @@ cvtmesh_test(test_kdtree kdtree/test_kdtree.cpp)
 set(CVTMESH_TEST_LIBS cvtmesh_api)
 cvtmesh_test(test_merge merge/test_merge.cpp)
 
-# OpenFOAM's checkMesh on a box, a cube grid and a torus case for each method.
-# On the torus, skewed boundary faces where cells cross bends of the faceted
-# surface are merged (--boundary-skewness), as the README recommends for
-# finite-volume solvers.
+# OpenFOAM's checkMesh on a box, a cube grid, a torus and the drilled sphere
+# for each method, at the defaults of an OpenFOAM case (skewed boundary faces
+# merged on the curved VOIs).
 foreach(method exact hierarchical)
-  foreach(domain box cube20 torus)
-    set(extra "")
-    if(domain STREQUAL "torus")
-      set(extra --boundary-skewness 2.5)
-    endif()
+  foreach(domain box cube20 torus sphere-hole)
     add_test(NAME checkMesh_${method}_${domain}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam.sh $<TARGET_FILE:cvtmesh>
                      ${CMAKE_CURRENT_BINARY_DIR}/foam_${method}_${domain} --method ${method} --domain ${domain}
-                     --field radial --p 4 --seeds 400 --leaf-seeds 100 --depth 2 --max-iter 10 --lloyd-iter 10 ${extra})
+                     --field radial --p 4 --seeds 400 --leaf-seeds 100 --depth 2 --max-iter 10 --lloyd-iter 10)
     set_tests_properties(checkMesh_${method}_${domain} PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()
+
+# laplacianFoam on a labelled cvtmesh case converges to the analytic solution.
+add_test(NAME laplacianFoam_box
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_laplacian.sh $<TARGET_FILE:cvtmesh>
+                 ${CMAKE_CURRENT_BINARY_DIR}/laplacian_box)
+set_tests_properties(laplacianFoam_box PROPERTIES TIMEOUT 300)
 
 # SIGINT stops a run and writes what it has; SIGKILL mid-write leaves the previous file.
 add_test(NAME interrupt_and_kill
@@ -77,11 +78,12 @@ add_test(NAME interrupt_and_kill
 set_tests_properties(interrupt_and_kill PROPERTIES TIMEOUT 600)
 
 # The quality report agrees with checkMesh's skewness and non-orthogonality,
-# on the torus (where both are far from zero), with and without welding.
+# on the torus (where both are far from zero), with and without welding, on
+# planar faces (checkMesh's centres of warped faces differ from the report's).
 add_test(NAME quality_matches_checkMesh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_checkmesh.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/quality_torus --domain torus --field radial --p 4 --seeds 400
-                 --max-iter 10 --lloyd-iter 10)
+                 --max-iter 10 --lloyd-iter 10 --boundary-skewness 0)
 add_test(NAME quality_matches_checkMesh_welded
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_checkmesh.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/quality_torus_welded --domain torus --field radial --p 4 --seeds 400

@@ -44,6 +44,15 @@ Field Field::isotropic(std::string name, Scalar rho, Gradient grad_rho) {
   return f;
 }
 
+Field Field::framed(std::string name, Scalar rho, Gradient grad_rho, FrameWithDerivatives frame, const Vec3& mu) {
+  Field f(std::move(name), std::move(rho), [frame](const Vec3& y) { return frame(y).P; },
+          [mu](const Vec3&) { return mu; });
+  f.grad_rho_ = std::move(grad_rho);
+  f.frame_jet_ = std::move(frame);
+  f.constant_mu_ = mu;
+  return f;
+}
+
 void Field::set_length_scale(double length) {
   if (!(length > 0) || !std::isfinite(length))
     throw InputError("field '" + name_ + "': the length scale must be positive and finite");
@@ -60,9 +69,13 @@ void Field::reject(const Vec3& y, const std::string& what) const {
 FieldSample Field::sample(const Vec3& y, int p) const {
   if (uniform_) return constant_;
   const FieldSample s = evaluate(y, p);
+  check(s, y);
+  return s;
+}
+
+void Field::check(const FieldSample& s, const Vec3& y) const {
   if (!(s.rho > 0) || !std::isfinite(s.rho)) reject(y, "density " + std::to_string(s.rho) + " is not positive and finite");
   if (!s.M.allFinite()) reject(y, "M is not finite");
-  return s;
 }
 
 double Field::density(const Vec3& y) const {
@@ -91,6 +104,18 @@ FieldSample Field::evaluate(const Vec3& y, int p) const {
 
 FieldJet Field::jet(const Vec3& y, int p) const {
   FieldJet j;
+  if (frame_jet_) {
+    // M = s D P / max mu, s = rho^(1/p): dM = (ds D P + s D dP) / max mu, ds = s grad(rho) / (p rho).
+    const FrameJet f = frame_jet_(y);
+    j.value.rho = rho_(y);
+    const Mat3 D = (root(j.value.rho, p) / constant_mu_.maxCoeff() * constant_mu_).asDiagonal();
+    j.value.M = D * f.P;
+    check(j.value, y);
+    const Vec3 g = grad_rho_(y);
+    if (!g.allFinite()) reject(y, "the density's gradient is not finite");
+    for (int m = 0; m < 3; ++m) j.dM[m] = D * (f.dP[m] + f.P * (g[m] / (p * j.value.rho)));
+    return j;
+  }
   j.value = sample(y, p);
   if (uniform_) return j;
   // The step: 1e-7 of the field's length (small, so that few points straddle a
@@ -141,26 +166,41 @@ Vec3 parse_point(const std::string& spec, const Vec3& fallback) {
   return c;
 }
 
-// A frame whose first row is the unit vector u; the second is horizontal
-// (orthogonal to z), singular only where u is parallel to z.
-Mat3 frame_from(const Vec3& u) {
-  Vec3 e1 = u;
-  Vec3 e2 = Vec3::UnitZ().cross(e1);
-  if (e2.norm() < 1e-12) e2 = Vec3::UnitX().cross(e1);
-  e2.normalize();
-  const Vec3 e3 = e1.cross(e2);
-  Mat3 P;
-  P.row(0) = e1;
-  P.row(1) = e2;
-  P.row(2) = e3;
-  return P;
+}  // namespace
+
+// Rows u = d / r, e2 = w / |w| with w = a x u (a = z, or x where u is
+// parallel to z: singular only there), e3 = u x e2. Differentiated:
+// du = (I - u u^T) dd / r,
+// de2 = (I - e2 e2^T) (a x du) / |w|, de3 = du x e2 + u x de2.
+Field::FrameJet radial_frame_jet(const Vec3& d, const std::array<Vec3, 3>& dd) {
+  Field::FrameJet f;
+  const double r = d.norm();
+  if (r < 1e-12) {
+    f.P = Mat3::Identity();
+    for (Mat3& m : f.dP) m.setZero();
+    return f;
+  }
+  const Vec3 u = d / r;
+  Vec3 axis = Vec3::UnitZ();
+  Vec3 w = axis.cross(u);
+  if (w.norm() < 1e-12) axis = Vec3::UnitX(), w = axis.cross(u);
+  const double wn = w.norm();
+  const Vec3 e2 = w / wn, e3 = u.cross(e2);
+  f.P.row(0) = u;
+  f.P.row(1) = e2;
+  f.P.row(2) = e3;
+  for (int m = 0; m < 3; ++m) {
+    const Vec3 du = (dd[m] - u * u.dot(dd[m])) / r;
+    const Vec3 dw = axis.cross(du);
+    const Vec3 de2 = (dw - e2 * e2.dot(dw)) / wn;
+    f.dP[m].row(0) = du;
+    f.dP[m].row(1) = de2;
+    f.dP[m].row(2) = du.cross(e2) + u.cross(de2);
+  }
+  return f;
 }
 
-Mat3 radial_frame(const Vec3& y, const Vec3& centre) {
-  const Vec3 d = y - centre;
-  if (d.norm() < 1e-12) return Mat3::Identity();
-  return frame_from(d.normalized());
-}
+namespace {
 
 // Liu et al. 2009, example 4, extended to 3D (Test 1).
 double levy_density(const Vec3& y) {
@@ -187,7 +227,8 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
   const std::string name = spec.substr(0, spec.find(':'));
   const Vec3 centre = domain.bounding_box().center();
   auto one = [](const Vec3&) { return 1.0; };
-  auto ones = [](const Vec3&) -> Vec3 { return Vec3::Ones(); };
+  auto zero = [](const Vec3&) -> Vec3 { return Vec3::Zero(); };
+  const std::array<Vec3, 3> unit = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
   // rho = 1 and a constant frame: eq. (10) gives a constant M.
   auto constant_field = [&](const std::string& name, const Vec3& mu) {
     return Field::uniform(name, Mat3((mu / mu.maxCoeff()).asDiagonal()));
@@ -197,11 +238,13 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
   if (spec == "constant") return constant_field("constant", Vec3(1, 2, 2));
   if (name == "radial") {
     const Vec3 c = parse_point(spec, centre);
-    return Field("radial", one, [c](const Vec3& y) { return radial_frame(y, c); }, ones);
+    return Field::framed("radial", one, zero, [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); },
+                         Vec3::Ones());
   }
   if (spec == "levy")
     // Test 1: density on [-1,1]^3 with facets oriented towards the origin.
-    return Field("levy", levy_density, [](const Vec3& y) { return radial_frame(y, Vec3::Zero()); }, ones);
+    return Field::framed("levy", levy_density, levy_density_gradient,
+                         [unit](const Vec3& y) { return radial_frame_jet(y, unit); }, Vec3::Ones());
   if (spec == "periodic" || spec == "periodic-radial") {
     // BD / Test 5: the Test 1 density, rescaled from the domain's box onto
     // [-1,1]^3 by u = R (2 (y - lo) / ext - 1) and rotated; isotropic. The
@@ -213,12 +256,21 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
     const Vec3 lo = b.lo, ext = b.hi - b.lo;
     auto map = [=](const Vec3& y) -> Vec3 { return R * Vec3((2 * (y - lo).cwiseQuotient(ext)).array() - 1.0); };
     auto rho = [=](const Vec3& y) { return levy_density(map(y)); };
-    if (spec == "periodic-radial")
-      return Field("periodic-radial", rho, [=](const Vec3& y) -> Mat3 { return radial_frame(map(y), Vec3::Zero()) * R; },
-                   ones);
-    return Field::isotropic(
-        "periodic", rho,
-        [=](const Vec3& y) -> Vec3 { return (R.transpose() * levy_density_gradient(map(y))).cwiseQuotient(ext / 2); });
+    auto grad_rho = [=](const Vec3& y) -> Vec3 {
+      return (R.transpose() * levy_density_gradient(map(y))).cwiseQuotient(ext / 2);
+    };
+    if (spec == "periodic-radial") {
+      const std::array<Vec3, 3> dmap = {R.col(0) * (2 / ext.x()), R.col(1) * (2 / ext.y()), R.col(2) * (2 / ext.z())};
+      return Field::framed("periodic-radial", rho, grad_rho,
+                           [=](const Vec3& y) {
+                             Field::FrameJet f = radial_frame_jet(map(y), dmap);
+                             f.P *= R;
+                             for (Mat3& d : f.dP) d *= R;
+                             return f;
+                           },
+                           Vec3::Ones());
+    }
+    return Field::isotropic("periodic", rho, grad_rho);
   }
   if (spec == "cylinder") {
     // Test 2: axis z; d = distance to it. mu_1 = 1 along the axis,

@@ -76,19 +76,23 @@ TEST_CASE("regression: torus, radial anisotropy, p = 4, N = 500") {
 
 TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
   const Domain box = make_cube_grid(4);
-  const Field field = make_field("levy", box);
-  Options opt = short_run();
-  opt.threads = 1;
-  const Result one = mesh(box, field, opt);
-  opt.threads = 2;
-  const ThreadCensus census;
-  const Result two = mesh(box, field, opt);
-  INFO("threads that ran the 2-thread run: " << census.threads() << " (the test needs two cores)");
-  REQUIRE(census.threads() >= 2);
-  REQUIRE(one.seeds.size() == two.seeds.size());
-  for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
-  CHECK(one.mesh.face_points == two.mesh.face_points);
-  CHECK(one.report.energy == two.report.energy);
+  // levy varies; constant runs Lloyd in its metric, on the mapped VOI.
+  for (const char* spec : {"levy", "constant"}) {
+    INFO(spec);
+    const Field field = make_field(spec, box);
+    Options opt = short_run();
+    opt.threads = 1;
+    const Result one = mesh(box, field, opt);
+    opt.threads = 2;
+    const ThreadCensus census;
+    const Result two = mesh(box, field, opt);
+    INFO("threads that ran the 2-thread run: " << census.threads() << " (the test needs two cores)");
+    REQUIRE(census.threads() >= 2);
+    REQUIRE(one.seeds.size() == two.seeds.size());
+    for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
+    CHECK(one.mesh.face_points == two.mesh.face_points);
+    CHECK(one.report.energy == two.report.energy);
+  }
 }
 
 TEST_CASE("without the quality report, the same mesh with no quality measures and no cell arrays") {

@@ -113,7 +113,7 @@ TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu") {
   CHECK(json.find("\"status\": \"converged\"") != std::string::npos);
 }
 
-TEST_CASE("--euclidean-lloyd keeps Lloyd on the Euclidean cells of a uniform anisotropy") {
+TEST_CASE("Lloyd stays on the Euclidean cells of a uniform anisotropy with --euclidean-lloyd") {
   // At N = 1000 the metric's start ends 4-13% lower over random seeds 1-5 (at
   // N = 300 the two are within the spread of local minima).
   const std::string common = "run --quiet --domain box --field constant --p 4 --seeds 1000 --out \"\" --seeds-out ";
@@ -163,7 +163,9 @@ TEST_CASE("--help documents every option") {
 TEST_CASE("check accepts the meshes run writes (binary and ASCII VTU, ASCII and binary OpenFOAM) and exits 0") {
   const std::string mesh = scratch("check.vtu"), foam = scratch("check_foam"), bin = scratch("check_bin"),
                     report = scratch("check.json"), ascii = scratch("check_ascii.vtu");
-  const std::string common = "run --quiet --domain torus --seeds 200 --max-iter 5 ";
+  // Planar boundary faces (no merge, which --openfoam does by default), so
+  // that the cells' volume is the VOI's to the check's tolerance.
+  const std::string common = "run --quiet --domain torus --seeds 200 --max-iter 5 --boundary-skewness 0 ";
   REQUIRE(run(common + "--out " + mesh + " --openfoam " + foam).code == 0);
   REQUIRE(run(common + "--out " + ascii + " --ascii --openfoam " + bin + " --openfoam-binary").code == 0);
   CHECK(slurp(mesh).find("<AppendedData encoding=\"raw\">") != std::string::npos);

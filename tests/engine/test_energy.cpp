@@ -160,9 +160,11 @@ TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
 
 TEST_CASE("a field's derivative matches central differences of its matrix") {
   const Domain cube = make_cube_grid(2);
-  for (const char* spec : {"radial", "levy", "cylinder", "periodic"}) {
+  // radial, levy and periodic-radial carry analytic frame derivatives; the
+  // third point is 0.036 from the radial field's polar axis, where its frame turns fastest.
+  for (const char* spec : {"radial", "levy", "cylinder", "periodic", "periodic-radial"}) {
     const Field field = make_field(spec, cube);
-    for (const Vec3& y : {Vec3(0.3, 0.6, 0.2), Vec3(0.8, 0.1, 0.45)}) {
+    for (const Vec3& y : {Vec3(0.3, 0.6, 0.2), Vec3(0.8, 0.1, 0.45), Vec3(0.52, 0.47, 0.9)}) {
       const FieldJet jet = field.jet(y, 4);
       for (int m = 0; m < 3; ++m) {
         Vec3 a = y, b = y;

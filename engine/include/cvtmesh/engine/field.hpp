@@ -37,9 +37,18 @@ class Field {
   using Frame = std::function<Mat3(const Vec3&)>;
   using Magnitudes = std::function<Vec3(const Vec3&)>;
   using Matrix = std::function<Mat3(const Vec3&, int p)>;
+  /// A frame P(y) and its derivatives dP[m] = dP/dy_m.
+  struct FrameJet {
+    Mat3 P;
+    std::array<Mat3, 3> dP;
+  };
+  using FrameWithDerivatives = std::function<FrameJet(const Vec3&)>;
 
   /// eq. (10) from a density, a frame (rows: orthonormal axes) and magnitudes.
   Field(std::string name, Scalar rho, Frame frame, Magnitudes mu);
+  /// eq. (10) with constant magnitudes mu and analytic derivatives: rho's
+  /// gradient and the frame's, so that jet() takes no differences.
+  static Field framed(std::string name, Scalar rho, Gradient grad_rho, FrameWithDerivatives frame, const Vec3& mu);
   /// A user matrix field M(y, p) directly, with the density used for sampling and Lloyd.
   Field(std::string name, Scalar rho, Matrix M);
   /// rho = 1 and a constant M everywhere.
@@ -52,7 +61,7 @@ class Field {
   /// there or M is not finite: every point the solver samples is checked.
   FieldSample sample(const Vec3& y, int p) const;
   /// The sample and dM/dy (checked as well): zero for a uniform field; M grad(rho) / (p rho) for an
-  /// isotropic one; otherwise central differences of M with a step of 1e-7 of
+  /// isotropic one; from the derivatives a framed field was given; otherwise central differences of M with a step of 1e-7 of
   /// the length scale (truncation and rounding both below 1e-8 relative for a
   /// field smooth on that scale; wrong within a step of a kink of M).
   FieldJet jet(const Vec3& y, int p) const;
@@ -73,13 +82,21 @@ class Field {
   Magnitudes mu_;
   Matrix matrix_;
   Gradient grad_rho_;
+  FrameWithDerivatives frame_jet_;
+  Vec3 constant_mu_ = Vec3::Ones();
   bool uniform_ = false;
   bool isotropic_ = false;
   FieldSample constant_;
   double length_scale_ = 1;
   FieldSample evaluate(const Vec3& y, int p) const;
   [[noreturn]] void reject(const Vec3& y, const std::string& what) const;
+  void check(const FieldSample& s, const Vec3& y) const;
 };
+
+/// The frame whose first row is the direction of d (radial about d = 0),
+/// whose second is orthogonal to z, and its derivatives where d moves by
+/// dd[m] as y_m does.
+Field::FrameJet radial_frame_jet(const Vec3& d, const std::array<Vec3, 3>& dd);
 
 /// A built-in field by spec: iso, constant, radial[:cx,cy,cz], levy, cylinder,
 /// periodic, periodic-radial. `domain` supplies the default centre (its bounding-box centre).

@@ -23,6 +23,9 @@ namespace cvtmesh {
 struct BoundaryMerge {
   double max_skewness = 0;    ///< merge boundary faces more skewed than this (checkMesh's measure); 0 = off
   double feature_angle = 30;  ///< merge only across bends of at most this many degrees
+  /// The limit an OpenFOAM case gets unless told otherwise: checkMesh fails
+  /// boundary skewness above 4, and faceted curved VOIs exceed it unmerged.
+  static constexpr double openfoam_skewness = 2.5;
   /// Throws InputError for a negative or infinite limit or an angle outside [0, 90).
   void validate() const;
 };
