@@ -371,15 +371,10 @@ std::unique_ptr<CellEnergy> LpModel::make(int p, Derivatives derivatives, Moment
   return std::make_unique<LpEnergy>(field_, p, margin_, derivatives, moments);
 }
 
-std::unique_ptr<CellEnergy> LpModel::lloyd(const Mat3& L) const {
-  (void)L;  // lloyd_metric maps only where the density is uniform
+std::unique_ptr<CellEnergy> LpModel::lloyd() const {
   return std::make_unique<LpEnergy>(density_, 2, margin_, Derivatives::None);
 }
 
-std::optional<Mat3> LpModel::lloyd_metric(const Region&) const {
-  if (field_.varies()) return std::nullopt;
-  const Mat3 M = field_.sample(Vec3::Zero(), 2).M;
-  return metric_root(M.transpose() * M);
-}
+std::optional<Mat3> LpModel::lloyd_metric(const Region&) const { return uniform_metric(field_); }
 
 }  // namespace cvtmesh

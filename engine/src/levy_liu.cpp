@@ -54,7 +54,7 @@ std::unique_ptr<CellEnergy> LevyLiuModel::make(int p, Derivatives derivatives, M
   return std::make_unique<PiecewiseEnergy>(std::move(by_tet), p, derivatives, moments);
 }
 
-std::unique_ptr<CellEnergy> LevyLiuModel::lloyd(const Mat3&) const {
+std::unique_ptr<CellEnergy> LevyLiuModel::lloyd() const {
   std::vector<FieldSample> by_tet;
   by_tet.reserve(centroid_.size());
   for (const Vec3& c : centroid_) {
@@ -64,11 +64,7 @@ std::unique_ptr<CellEnergy> LevyLiuModel::lloyd(const Mat3&) const {
   return std::make_unique<PiecewiseEnergy>(std::move(by_tet), 2, Derivatives::None, Moments::First);
 }
 
-std::optional<Mat3> LevyLiuModel::lloyd_metric(const Region&) const {
-  if (field_.varies()) return std::nullopt;
-  const Mat3 M = field_.sample(Vec3::Zero(), 2).M;
-  return metric_root(M.transpose() * M);
-}
+std::optional<Mat3> LevyLiuModel::lloyd_metric(const Region&) const { return uniform_metric(field_); }
 
 void LevyLiuModel::check(const Region& region) const {
   if (region.domain != &domain_)

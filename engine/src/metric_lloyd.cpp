@@ -9,19 +9,9 @@
 
 namespace cvtmesh {
 
-namespace {
-bool is_diagonal(const Mat3& L) {
-  const double scale = L.cwiseAbs().maxCoeff();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      if (r != c && std::abs(L(r, c)) > 1e-14 * scale) return false;
-  return true;
-}
-}  // namespace
-
 Region map_region(const Region& region, const Mat3& L, std::unique_ptr<Domain>& storage) {
   if (!(L.determinant() > 0)) throw InputError("a Lloyd metric's root must have a positive determinant");
-  if (region.is_box() && is_diagonal(L)) {
+  if (region.is_box() && L.isDiagonal(1e-14)) {
     const Vec3 d = L.diagonal();
     return Region::of_box(Box{region.box.lo.cwiseProduct(d), region.box.hi.cwiseProduct(d)});
   }
@@ -62,6 +52,12 @@ std::optional<Mat3> metric_root(const Mat3& G) {
   root = root.cwiseMax(root.maxCoeff() / kMaxStretch);
   root /= std::cbrt(root.prod());
   return Mat3(eig.eigenvectors() * root.asDiagonal() * eig.eigenvectors().transpose());
+}
+
+std::optional<Mat3> uniform_metric(const Field& field) {
+  if (field.varies()) return std::nullopt;
+  const Mat3 M = field.sample(Vec3::Zero(), 2).M;
+  return metric_root(M.transpose() * M);
 }
 
 }  // namespace cvtmesh

@@ -90,8 +90,8 @@ SolveResult optimise(std::vector<Vec3> seeds, const Region& region, const Energy
   if (options.lloyd_iterations > 0) {
     const std::optional<Mat3> L = options.lloyd_in_metric ? model.lloyd_metric(region) : std::nullopt;
     add(Stage::Lloyd, 2,
-        L ? lloyd_in_metric(seeds, region, *L, *model.lloyd(*L), warm, step_tol, record)
-          : lloyd(seeds, region, *model.lloyd(Mat3::Identity()), warm, step_tol, record));
+        L ? lloyd_in_metric(seeds, region, *L, *model.lloyd(), warm, step_tol, record)
+          : lloyd(seeds, region, *model.lloyd(), warm, step_tol, record));
   }
   auto halted = [&] { return result.status == Termination::Stopped || result.status == Termination::TimeLimit; };
   for (int p = options.progressive ? 2 : options.p; p <= options.p && !halted(); p += 2) {

@@ -5,6 +5,7 @@
 #include <iomanip>
 
 #include "cvtmesh/cvtmesh.hpp"
+#include "support/thread_runs.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 
@@ -80,14 +81,7 @@ TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
   for (const char* spec : {"levy", "constant"}) {
     INFO(spec);
     const Field field = make_field(spec, box);
-    Options opt = short_run();
-    opt.threads = 1;
-    const Result one = mesh(box, field, opt);
-    opt.threads = 2;
-    const ThreadCensus census;
-    const Result two = mesh(box, field, opt);
-    INFO("threads that ran the 2-thread run: " << census.threads() << " (the test needs two cores)");
-    REQUIRE(census.threads() >= 2);
+    const auto [one, two] = test::run_on_one_and_two_threads(box, field, short_run());
     REQUIRE(one.seeds.size() == two.seeds.size());
     for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
     CHECK(one.mesh.face_points == two.mesh.face_points);

@@ -84,8 +84,8 @@ TEST_CASE("Lloyd in a metric moves every seed to the centroid of its cell in tha
       one.lloyd_iterations = 1;
       auto ignore = [](const IterationRecord&) { return true; };
       std::vector<Vec3> in_metric = start, euclidean = start;
-      lloyd_in_metric(in_metric, c.region, *L, *model.lloyd(*L), one, 0, ignore);
-      lloyd(euclidean, c.region, *model.lloyd(Mat3::Identity()), one, 0, ignore);
+      lloyd_in_metric(in_metric, c.region, *L, *model.lloyd(), one, 0, ignore);
+      lloyd(euclidean, c.region, *model.lloyd(), one, 0, ignore);
 
       const std::vector<Vec3> expected = grid_centroids(c.region, start, G, 90);
       const double h = std::cbrt(c.region.volume() / start.size());

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "cvtmesh/cvtmesh.hpp"
+#include "support/thread_runs.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
@@ -153,14 +154,8 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
 TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
   const Domain box = load_domain("box");
   const Field field = make_field("levy", box);
-  Options opt = hierarchical(400, 100, 3, 4);
-  opt.threads = 1;
-  const Result one = mesh(box, field, opt);
-  opt.threads = 2;
-  const ThreadCensus census;
-  const Result two = mesh(box, field, opt);
-  INFO("threads that ran the 2-thread run: " << census.threads() << " (the test needs two cores)");
-  REQUIRE(census.threads() >= 2);
+  const Options opt = hierarchical(400, 100, 3, 4);
+  const auto [one, two] = test::run_on_one_and_two_threads(box, field, opt);
   CHECK(one.report.valid);
   CHECK(one.report.leaves == 4);
   CHECK(one.report.merges == 3);
@@ -353,9 +348,9 @@ class CountingModel : public EnergyModel {
  public:
   explicit CountingModel(const Field& field) : inner_(field) {}
   std::string name() const override { return "counting"; }
-  std::unique_ptr<CellEnergy> lloyd(const Mat3& L) const override {
+  std::unique_ptr<CellEnergy> lloyd() const override {
     ++lloyd_calls;
-    return std::make_unique<Counted>(inner_.lloyd(L), cells);
+    return std::make_unique<Counted>(inner_.lloyd(), cells);
   }
   std::optional<Mat3> lloyd_metric(const Region& region) const override { return inner_.lloyd_metric(region); }
   mutable std::atomic<int> stage_calls{0}, lloyd_calls{0};

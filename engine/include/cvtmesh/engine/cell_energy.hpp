@@ -76,12 +76,13 @@ class EnergyModel {
     return make(p, derivatives, moments);
   }
   /// Lloyd's warm start: the cells' masses and moments of the density
-  /// (p = 2, M = sqrt(rho) I, eq. 4), Derivatives::None, as a function of the
-  /// point L y of the space where Lloyd runs (see lloyd_metric; the identity
-  /// for the seeds' own space).
-  virtual std::unique_ptr<CellEnergy> lloyd(const Mat3& L) const = 0;
+  /// (p = 2, M = sqrt(rho) I, eq. 4), Derivatives::None.
+  virtual std::unique_ptr<CellEnergy> lloyd() const = 0;
   /// The metric L^T L whose Voronoi cells Lloyd iterates on over `region`, as
-  /// its root L (metric_lloyd.hpp); nullopt for the Euclidean cells.
+  /// its root L (metric_lloyd.hpp); nullopt for the Euclidean cells. Lloyd
+  /// then integrates lloyd()'s density over the mapped region, so a model
+  /// returns a metric only where that density does not change under the map
+  /// (uniform, or constant per VOI tetrahedron).
   virtual std::optional<Mat3> lloyd_metric(const Region& region) const {
     (void)region;
     return std::nullopt;

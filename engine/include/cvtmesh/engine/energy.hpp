@@ -78,7 +78,7 @@ class LpModel : public EnergyModel {
   /// margin: the cubature's degree above p (see LpEnergy). Keeps a reference to field.
   explicit LpModel(const Field& field, int margin = 1);
   std::string name() const override { return "lp-cvt"; }
-  std::unique_ptr<CellEnergy> lloyd(const Mat3& L) const override;
+  std::unique_ptr<CellEnergy> lloyd() const override;
   /// A uniform anisotropy's metric M^T M (metric_lloyd.hpp).
   std::optional<Mat3> lloyd_metric(const Region& region) const override;
 

@@ -22,8 +22,8 @@ class LevyLiuModel : public EnergyModel {
   /// Keeps references to field and domain, which must outlive the model.
   LevyLiuModel(const Field& field, const Domain& domain);
   std::string name() const override { return "levy-liu"; }
-  /// Density per VOI tetrahedron, which a mapped VOI keeps: L plays no part.
-  std::unique_ptr<CellEnergy> lloyd(const Mat3& L) const override;
+  /// Density per VOI tetrahedron, which a mapped VOI keeps.
+  std::unique_ptr<CellEnergy> lloyd() const override;
   std::optional<Mat3> lloyd_metric(const Region& region) const override;
   /// Only the VOI the model was built on: its tetrahedra carry M.
   void check(const Region& region) const override;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cvtmesh/engine/descent.hpp"
+#include "cvtmesh/engine/field.hpp"
 
 namespace cvtmesh {
 
@@ -23,7 +24,7 @@ namespace cvtmesh {
 Region map_region(const Region& region, const Mat3& L, std::unique_ptr<Domain>& storage);
 
 /// Lloyd iterations (see lloyd) on the seeds L x_i in L Omega, then mapped
-/// back by L^-1; density integrates in the mapped space (EnergyModel::lloyd(L)).
+/// back by L^-1; density is integrated over the mapped region (EnergyModel::lloyd_metric).
 /// The records carry the mapped space's energy and displacements.
 StageResult lloyd_in_metric(std::vector<Vec3>& seeds, const Region& region, const Mat3& L,
                             const CellEnergy& density, const SolverOptions& options, double step_tolerance,
@@ -33,5 +34,8 @@ StageResult lloyd_in_metric(std::vector<Vec3>& seeds, const Region& region, cons
 /// to within a ratio of 100, or nullopt when G is a multiple of the identity
 /// (to 1e-12) and Lloyd needs no metric.
 std::optional<Mat3> metric_root(const Mat3& G);
+
+/// A uniform field's metric root (metric_root of M^T M); nullopt for a varying field.
+std::optional<Mat3> uniform_metric(const Field& field);
 
 }  // namespace cvtmesh
