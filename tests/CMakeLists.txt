@@ -9,7 +9,8 @@ function(cvtmesh_test name)
   cvtmesh_compile_settings(${name})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE CVTMESH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-                                             CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+                                             CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+                                             CVTMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -96,6 +97,11 @@ add_test(NAME checkMesh_patches_binary
                  ${CMAKE_CURRENT_BINARY_DIR}/foam_patches)
 set_tests_properties(checkMesh_patches_binary PROPERTIES TIMEOUT 300)
 
+# Every reader fuzzed for 30 s by libFuzzer, from the committed corpus (fuzz/).
+add_test(NAME fuzz_readers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/fuzz_readers.sh 30 ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900)
+
 # The readers' tests again, with the readers compiled under AddressSanitizer
 # and UBSan: no malformed file may make them read out of bounds.
 option(CVTMESH_ASAN_READERS "Build and run the reader tests under AddressSanitizer" ON)
@@ -112,7 +118,8 @@ if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE AND NOT CVTMESH_TSAN)
     engine/test_domain.cpp engine/test_readers.cpp postprocess/test_polymesh_io.cpp main.cpp)
   target_include_directories(test_readers_asan PRIVATE ${src}/engine/include ${src}/postprocess/include
                              ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_readers_asan PRIVATE TETLIBRARY CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+  target_compile_definitions(test_readers_asan PRIVATE TETLIBRARY CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+                             CVTMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   # (-Wno-maybe-uninitialized: GCC 12 misreports std::function inside <regex> at -O1.)
   target_compile_options(test_readers_asan PRIVATE -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
                          -Wno-maybe-uninitialized

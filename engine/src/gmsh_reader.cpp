@@ -3,6 +3,7 @@
 // surface labels, named by $PhysicalNames); other elements are skipped.
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -76,6 +77,12 @@ Domain read_gmsh(const std::string& path) {
   std::vector<std::array<long, 3>> tri_tags;
   std::map<int, std::string> names;
   if (!in.next(line)) throw InputError(path + ": file is empty");
+  // Tags become ints: they must be integers of int's range (an entity's line is read as doubles).
+  auto tag = [&](auto x, const char* what) {
+    const double d = static_cast<double>(x);
+    if (!(std::abs(d) <= std::numeric_limits<int>::max()) || d != std::floor(d)) in.fail(what);
+    return static_cast<int>(x);
+  };
   do {
     if (line == "$MeshFormat") {
       const auto v = in.numbers<double>(in.require("the format line"), "'version file-type data-size'", 3);
@@ -89,9 +96,9 @@ Domain read_gmsh(const std::string& path) {
       for (int dim = 2; dim <= 3; ++dim)
         for (long k = 0; k < n[dim]; ++k) {
           const auto v = in.numbers<double>(in.require("an entity"), dim == 2 ? "a surface entity" : "a volume entity", 8);
-          const long nphys = std::lround(v[7]);
+          const int nphys = tag(v[7], "a number of physical tags");
           if (nphys > 0 && static_cast<long>(v.size()) > 8)
-            (dim == 2 ? surface_physical : volume_physical)[static_cast<int>(v[0])] = static_cast<int>(v[8]);
+            (dim == 2 ? surface_physical : volume_physical)[tag(v[0], "an entity tag")] = tag(v[8], "a physical tag");
         }
       if (in.require("$EndEntities") != "$EndEntities") in.fail("$EndEntities");
     } else if (line == "$Nodes") {
@@ -123,15 +130,16 @@ Domain read_gmsh(const std::string& path) {
         for (long k = 0; k < n; ++k) {
           const auto v = in.numbers<long>(in.require("an element line"), "'tag type ntags tags... nodes...'", 3);
           const long ntags = v[2];
+          if (ntags < 0) in.fail("a non-negative number of tags");
           if (v[1] == 2) {
             if (static_cast<long>(v.size()) != 3 + ntags + 3) in.fail("a triangle with 3 nodes");
             tri_tags.push_back({v[3 + ntags], v[4 + ntags], v[5 + ntags]});
-            labels.push_back({{0, 0, 0}, ntags > 0 ? static_cast<int>(v[3]) : 0});
+            labels.push_back({{0, 0, 0}, ntags > 0 ? tag(v[3], "a physical tag") : 0});
           }
           if (v[1] != 4) continue;
           if (static_cast<long>(v.size()) != 3 + ntags + 4) in.fail("a tetrahedron with 4 nodes");
           tet_tags.push_back({v[3 + ntags], v[4 + ntags], v[5 + ntags], v[6 + ntags]});
-          region.push_back(ntags > 0 ? static_cast<int>(v[3]) : 0);
+          region.push_back(ntags > 0 ? tag(v[3], "a physical tag") : 0);
         }
       } else {
         const auto h = in.numbers<long>(in.require("the elements header"), "'blocks elements min max'", 4);
@@ -142,14 +150,14 @@ Domain read_gmsh(const std::string& path) {
             if (bh[0] == 2 && bh[2] == 2) {
               if (v.size() != 4) in.fail("a triangle with 3 nodes");
               tri_tags.push_back({v[1], v[2], v[3]});
-              const auto phys = surface_physical.find(static_cast<int>(bh[1]));
-              labels.push_back({{0, 0, 0}, phys != surface_physical.end() ? phys->second : static_cast<int>(bh[1])});
+              const auto phys = surface_physical.find(tag(bh[1], "an entity tag"));
+              labels.push_back({{0, 0, 0}, phys != surface_physical.end() ? phys->second : tag(bh[1], "an entity tag")});
             }
             if (bh[2] != 4) continue;
             if (v.size() != 5) in.fail("a tetrahedron with 4 nodes");
             tet_tags.push_back({v[1], v[2], v[3], v[4]});
-            const auto phys = volume_physical.find(static_cast<int>(bh[1]));
-            region.push_back(phys != volume_physical.end() ? phys->second : static_cast<int>(bh[1]));
+            const auto phys = volume_physical.find(tag(bh[1], "an entity tag"));
+            region.push_back(phys != volume_physical.end() ? phys->second : tag(bh[1], "an entity tag"));
           }
         }
       }

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "cvtmesh/engine/error.hpp"
 #include "text_tokens.hpp"
@@ -185,10 +186,12 @@ VtkGrid read_vtu(const std::string& path, std::string text) {
       if (np >= 0) xml.fail(tag.at, "a single Piece");
       char* e = nullptr;
       const std::string a = xml.attribute(tag, "NumberOfPoints"), b = xml.attribute(tag, "NumberOfCells");
+      // Counts beyond int's range cannot be indexed (and 3 * np would overflow).
+      constexpr long most = std::numeric_limits<int>::max();
       np = std::strtol(a.c_str(), &e, 10);
-      if (a.empty() || *e || np < 0) xml.fail(tag.at, "NumberOfPoints");
+      if (a.empty() || *e || np < 0 || np > most) xml.fail(tag.at, "NumberOfPoints in 0.." + std::to_string(most));
       nc = std::strtol(b.c_str(), &e, 10);
-      if (b.empty() || *e || nc < 0) xml.fail(tag.at, "NumberOfCells");
+      if (b.empty() || *e || nc < 0 || nc > most) xml.fail(tag.at, "NumberOfCells in 0.." + std::to_string(most));
     } else if (tag.name == "Points" || tag.name == "Cells" || tag.name == "CellData" || tag.name == "PointData") {
       if (!tag.empty) section = tag.name;
     } else if (tag.name == "AppendedData") {

@@ -156,7 +156,7 @@ class FoamFile {
   }
   long label() {
     const double v = real();
-    if (v != std::floor(v)) fail(pos_, "an integer");
+    if (v != std::floor(v) || std::abs(v) > 2147483647.0) fail(pos_, "an integer label");
     return static_cast<long>(v);
   }
   template <class T>
@@ -165,7 +165,7 @@ class FoamFile {
     const std::size_t bytes = static_cast<std::size_t>(n) * sizeof(T);
     if (pos_ + bytes > text_.size()) fail(pos_, std::to_string(n) + " binary values but the file ended");
     std::vector<T> v(n);
-    std::memcpy(v.data(), text_.data() + pos_, bytes);
+    if (bytes > 0) std::memcpy(v.data(), text_.data() + pos_, bytes);
     pos_ += bytes;
     expect(')');
     return v;
@@ -236,7 +236,7 @@ PolyMesh from_openfoam(const fs::path& dir, std::vector<std::string>& problems) 
     if (f.binary()) {  // faceCompactList
       const std::vector<long> offsets = f.labels(), pts = f.labels();
       for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
-        if (offsets[i] > offsets[i + 1] || offsets[i + 1] > static_cast<long>(pts.size()))
+        if (offsets[i] < 0 || offsets[i] > offsets[i + 1] || offsets[i + 1] > static_cast<long>(pts.size()))
           throw InputError((poly / "faces").string() + ": face offsets out of order");
         for (long k = offsets[i]; k < offsets[i + 1]; ++k) mesh.face_points.push_back(point(pts[k], "faces"));
         mesh.face_offset.push_back(static_cast<int>(mesh.face_points.size()));
@@ -274,6 +274,14 @@ PolyMesh from_openfoam(const fs::path& dir, std::vector<std::string>& problems) 
     mesh.face_plane.push_back(-1);
     mesh.face_label.push_back(n < 0 ? 0 : -1);
   }
+  // polyMesh numbers its cells 0..n-1, each bounded by faces.
+  std::vector<int> uses(static_cast<std::size_t>(std::min(cells, 2 * nf + 1)), 0);
+  for (long f = 0; f < nf; ++f)
+    for (long c : {mesh.owner[f], mesh.neighbour[f]})
+      if (c >= 0 && c < static_cast<long>(uses.size())) ++uses[c];
+  for (long c = 0; c < cells; ++c)
+    if (c >= static_cast<long>(uses.size()) || uses[c] == 0)
+      throw InputError((poly / "owner").string() + ": cell " + std::to_string(c) + " has no faces");
   for (long c = 0; c < cells; ++c) mesh.cell_seed.push_back(static_cast<int>(c));
   mesh.cell_region.assign(cells, 0);
   return mesh;

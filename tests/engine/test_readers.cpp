@@ -236,3 +236,11 @@ TEST_CASE("empty, truncated and binary-garbage files are rejected by every reade
   const std::string obj = cube_obj();
   CHECK_THROWS_AS(load_domain(write_file("cut.obj", obj.substr(0, obj.size() / 2))), InputError);
 }
+
+TEST_CASE("inputs the fuzzer found are rejected by name") {
+  const std::string data = CVTMESH_TEST_DATA "/fuzz/";
+  // An entity tag beyond int's range (undefined behaviour when it was cast).
+  CHECK_THROWS_WITH(read_gmsh(data + "gmsh-entity-tag-overflow.msh"), Contains("an entity tag"));
+  // NumberOfPoints beyond long's range, read as LONG_MAX (3 * np overflowed).
+  CHECK_THROWS_WITH(read_vtk_grid(data + "vtu-point-count-overflow.vtu"), Contains("NumberOfPoints in 0.."));
+}

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "cvtmesh/engine/error.hpp"
@@ -99,5 +100,46 @@ TEST_CASE("truncated, damaged and garbage meshes are rejected without crashing")
         CHECK_THROWS_AS(read_polymesh(dir, problems), InputError);
       }
     }
+  }
+}
+
+namespace {
+// A polyMesh directory from a fuzzer's input: its files in order, separated by lines "%%".
+std::string fuzzed_polymesh(const std::string& name) {
+  std::ifstream in(std::string(CVTMESH_TEST_DATA "/fuzz/") + name, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string dir = scratch("fuzz-" + name);
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> part;
+  for (std::size_t begin = 0;;) {
+    const std::size_t end = text.find("\n%%\n", begin);
+    part.push_back(text.substr(begin, end == std::string::npos ? end : end + 1 - begin));
+    if (end == std::string::npos) break;
+    begin = end + 4;
+  }
+  part.resize(5);
+  const char* file[] = {"points", "faces", "owner", "neighbour", "boundary"};
+  for (int k = 0; k < 5; ++k) std::ofstream(dir + "/" + file[k], std::ios::binary) << part[k];
+  return dir;
+}
+}  // namespace
+
+TEST_CASE("OpenFOAM inputs the fuzzer found are rejected by name or read") {
+  std::vector<std::string> problems;
+  // A label beyond the range of a label (undefined behaviour when it was cast).
+  CHECK_THROWS_WITH(read_polymesh(fuzzed_polymesh("openfoam-label-overflow"), problems),
+                    Catch::Matchers::Contains("an integer label"));
+  // Owners naming a billion cells that no face bounds (it ran out of time).
+  CHECK_THROWS_WITH(read_polymesh(fuzzed_polymesh("openfoam-cells-without-faces"), problems),
+                    Catch::Matchers::Contains("has no faces"));
+  // Binary face offsets below zero (read before the array).
+  CHECK_THROWS_WITH(read_polymesh(fuzzed_polymesh("openfoam-negative-face-offset"), problems),
+                    Catch::Matchers::Contains("face offsets out of order"));
+  // An empty binary list (a null pointer passed to memcpy): whatever the file's
+  // fate, under the sanitizers it must not be undefined behaviour.
+  try {
+    const PolyMesh mesh = read_polymesh(fuzzed_polymesh("openfoam-empty-binary-list"), problems);
+    check_mesh(mesh, 0.0);
+  } catch (const InputError&) {
   }
 }

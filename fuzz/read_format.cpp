@@ -1,0 +1,111 @@
+// A libFuzzer target for one reader, named by CVTMESH_FUZZ_FORMAT:
+// the input becomes a file of that format (or, for the formats of several
+// files, the files in order, separated by lines "%%"), which the reader must
+// read or reject with InputError. Anything else, a crash, another exception, a
+// sanitizer report, a leak or a hang, is a finding. What `cvtmesh check` does
+// with a polyhedral mesh it read (closure and shape checks) is fuzzed with it.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "cvtmesh/engine/domain_io.hpp"
+#include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/engine/seeds_io.hpp"
+#include "cvtmesh/engine/surface_io.hpp"
+#include "cvtmesh/engine/vtk_io.hpp"
+#include "cvtmesh/postprocess/mesh_check.hpp"
+#include "cvtmesh/postprocess/polymesh_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A directory of this process's own, for the files a reader opens.
+const fs::path& work_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("cvtmesh-fuzz-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// The input cut at lines "%%": part k, or empty where the input has fewer.
+std::vector<std::string> parts(const std::string& input, std::size_t n) {
+  std::vector<std::string> out(n);
+  std::size_t begin = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t end = k + 1 < n ? input.find("\n%%\n", begin) : std::string::npos;
+    out[k] = input.substr(begin, end == std::string::npos ? std::string::npos : end + 1 - begin);
+    if (end == std::string::npos) break;
+    begin = end + 4;
+  }
+  return out;
+}
+
+std::string write(const std::string& name, const std::string& bytes) {
+  const fs::path path = work_dir() / name;
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return path.string();
+}
+
+void check_polymesh(const std::string& path) {
+  std::vector<std::string> problems;
+  const cvtmesh::PolyMesh mesh = cvtmesh::read_polymesh(path, problems);
+  cvtmesh::check_mesh(mesh, 0.0);
+  cvtmesh::check_shapes(mesh);
+}
+
+using Reader = std::function<void(const std::string&)>;
+
+// A reader of one file, written with `name` so that its extension is right.
+template <class Read>
+Reader one_file(const char* name, Read read) {
+  return [name, read](const std::string& input) { read(write(name, input)); };
+}
+
+const Reader& reader(const std::string& format) {
+  using namespace cvtmesh;
+  static const std::map<std::string, Reader> readers = {
+      {"medit", one_file("in.mesh", read_medit)},
+      {"gmsh", one_file("in.msh", read_gmsh)},
+      {"vtu", one_file("in.vtu", read_vtk)},
+      {"vtk", one_file("in.vtk", read_vtk)},
+      {"stl", one_file("in.stl", read_surface)},
+      {"off", one_file("in.off", read_surface)},
+      {"obj", one_file("in.obj", read_surface)},
+      {"seeds", one_file("in.txt", read_points)},
+      {"polymesh_vtu", one_file("mesh.vtu", check_polymesh)},
+      {"tetgen",
+       [](const std::string& input) {
+         const auto p = parts(input, 2);
+         write("in.ele", p[1]);
+         read_tetgen(write("in.node", p[0]));
+       }},
+      {"polymesh_openfoam", [](const std::string& input) {
+         const char* names[] = {"points", "faces", "owner", "neighbour", "boundary"};
+         const auto p = parts(input, 5);
+         fs::create_directories(work_dir() / "polyMesh");
+         for (int k = 0; k < 5; ++k) write(std::string("polyMesh/") + names[k], p[k]);
+         check_polymesh((work_dir() / "polyMesh").string());
+       }}};
+  return readers.at(format);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    static const Reader& read = reader(CVTMESH_FUZZ_FORMAT);
+    read(std::string(reinterpret_cast<const char*>(data), size));
+  } catch (const cvtmesh::InputError&) {
+    // A clear rejection is the expected answer to a malformed file.
+  }
+  return 0;
+}
