@@ -100,7 +100,7 @@ set_tests_properties(checkMesh_patches_binary PROPERTIES TIMEOUT 300)
 # Every reader fuzzed for 30 s by libFuzzer, from the committed corpus (fuzz/).
 add_test(NAME fuzz_readers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/fuzz_readers.sh 30 ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
-set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900)
+set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900 COST 1000)  # started first: about 4.5 minutes
 
 # The readers' tests again, with the readers compiled under AddressSanitizer
 # and UBSan: no malformed file may make them read out of bounds.

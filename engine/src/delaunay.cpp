@@ -83,8 +83,8 @@ Delaunay triangulate(const std::vector<Vec3>& seeds) {
 
 // Adjacent vertices per vertex, in seed order, as CSR arrays. In 3D every
 // finite edge lies in a finite cell: each cell lists its vertices to one
-// another (two passes, count then fill), and each seed's list is then sorted
-// and deduplicated in parallel. This only reads the triangulation (CGAL's
+// another (two passes, count then fill), and each seed's list is then deduplicated
+// and sorted in parallel. This only reads the triangulation (CGAL's
 // adjacent_vertices marks the cells it visits, so cannot run in parallel)
 // and costs a fraction of walking around every vertex.
 Neighbours neighbours_of(const Delaunay& dt, int n) {
@@ -119,11 +119,19 @@ Neighbours neighbours_of(const Delaunay& dt, int n) {
           if (a != b) all[fill[v[a]]++] = v[b];
     }
   }
+  // Each seed's list holds every neighbour about five times (once per
+  // incident cell and side): marking the ones already kept leaves only the
+  // distinct ones to sort. Marks are per thread, and cleared after each seed.
   parallel_for(n, [&](std::size_t i) {
+    thread_local std::vector<char> kept_already;
+    if (kept_already.size() < static_cast<std::size_t>(n)) kept_already.resize(n, 0);
     int* first = all.data() + start[i];
-    int* last = all.data() + start[i + 1];
-    std::sort(first, last);
-    nb.offset[i + 1] = static_cast<int>(std::unique(first, last) - first);
+    int* kept = first;
+    for (const int* k = first; k != all.data() + start[i + 1]; ++k)
+      if (!kept_already[*k]) kept_already[*k] = 1, *kept++ = *k;
+    for (const int* k = first; k != kept; ++k) kept_already[*k] = 0;
+    std::sort(first, kept);
+    nb.offset[i + 1] = static_cast<int>(kept - first);
   }, 256);
   for (int i = 0; i < n; ++i) nb.offset[i + 1] += nb.offset[i];
   nb.index.resize(nb.offset[n]);
