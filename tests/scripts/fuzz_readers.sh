@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ with clang and runs each for SECONDS
 # (two at a time), from the committed corpus. Fails, naming the target and the
-# input it saved, on any crash, hang, leak or sanitizer report.
+# input it saved, on any crash, hang, leak or sanitizer report. libFuzzer's
+# random seed is 1 (FUZZ_SEED=N for another), so that a run can be repeated.
 # usage: fuzz_readers.sh SECONDS BUILD_DIR [TARGET...]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -21,7 +22,7 @@ run() {  # target: fuzzes from a copy of its corpus; new inputs stay in the buil
   local t="$1" work="$build/work/$1"
   rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
   if "$build/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
-       -artifact_prefix="$work/artifacts/" "$work/corpus" "$source_dir/corpus/$t" > "$work/log" 2>&1; then
+       -seed="${FUZZ_SEED:-1}" -artifact_prefix="$work/artifacts/" "$work/corpus" "$source_dir/corpus/$t" > "$work/log" 2>&1; then
     echo "$t: $(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log") executions in $seconds s, no finding"
   else
     echo "$t: FAILED, input saved in $work/artifacts:"
