@@ -41,6 +41,7 @@ endif()
 foreach(format medit tetgen gmsh vtu vtk stl off obj seeds polymesh_vtu polymesh_openfoam)
   add_executable(fuzz_${format} read_format.cpp)
   target_compile_definitions(fuzz_${format} PRIVATE CVTMESH_FUZZ_FORMAT="${format}")
+  target_include_directories(fuzz_${format} PRIVATE ${src}/tests)  # support/fuzz_input.hpp
   target_link_libraries(fuzz_${format} PRIVATE cvtmesh_readers)
   target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -21,6 +21,7 @@
 #include "cvtmesh/engine/vtk_io.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
 #include "cvtmesh/postprocess/polymesh_io.hpp"
+#include "support/fuzz_input.hpp"
 
 namespace fs = std::filesystem;
 
@@ -34,19 +35,6 @@ const fs::path& work_dir() {
     return d;
   }();
   return dir;
-}
-
-// The input cut at lines "%%": part k, or empty where the input has fewer.
-std::vector<std::string> parts(const std::string& input, std::size_t n) {
-  std::vector<std::string> out(n);
-  std::size_t begin = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t end = k + 1 < n ? input.find("\n%%\n", begin) : std::string::npos;
-    out[k] = input.substr(begin, end == std::string::npos ? std::string::npos : end + 1 - begin);
-    if (end == std::string::npos) break;
-    begin = end + 4;
-  }
-  return out;
 }
 
 std::string write(const std::string& name, const std::string& bytes) {
@@ -84,13 +72,13 @@ const Reader& reader(const std::string& format) {
       {"polymesh_vtu", one_file("mesh.vtu", check_polymesh)},
       {"tetgen",
        [](const std::string& input) {
-         const auto p = parts(input, 2);
+         const auto p = test::fuzz_input_parts(input, 2);
          write("in.ele", p[1]);
          read_tetgen(write("in.node", p[0]));
        }},
       {"polymesh_openfoam", [](const std::string& input) {
          const char* names[] = {"points", "faces", "owner", "neighbour", "boundary"};
-         const auto p = parts(input, 5);
+         const auto p = test::fuzz_input_parts(input, 5);
          fs::create_directories(work_dir() / "polyMesh");
          for (int k = 0; k < 5; ++k) write(std::string("polyMesh/") + names[k], p[k]);
          check_polymesh((work_dir() / "polyMesh").string());

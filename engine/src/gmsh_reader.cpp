@@ -145,19 +145,20 @@ Domain read_gmsh(const std::string& path) {
         const auto h = in.numbers<long>(in.require("the elements header"), "'blocks elements min max'", 4);
         for (long b = 0; b < h[0]; ++b) {
           const auto bh = in.numbers<long>(in.require("an element block header"), "'dim tag type count'", 4);
+          const int entity = tag(bh[1], "an entity tag");
           for (long k = 0; k < bh[3]; ++k) {
             const auto v = in.numbers<long>(in.require("an element"), "'tag nodes...'", 2);
             if (bh[0] == 2 && bh[2] == 2) {
               if (v.size() != 4) in.fail("a triangle with 3 nodes");
               tri_tags.push_back({v[1], v[2], v[3]});
-              const auto phys = surface_physical.find(tag(bh[1], "an entity tag"));
-              labels.push_back({{0, 0, 0}, phys != surface_physical.end() ? phys->second : tag(bh[1], "an entity tag")});
+              const auto phys = surface_physical.find(entity);
+              labels.push_back({{0, 0, 0}, phys != surface_physical.end() ? phys->second : entity});
             }
             if (bh[2] != 4) continue;
             if (v.size() != 5) in.fail("a tetrahedron with 4 nodes");
             tet_tags.push_back({v[1], v[2], v[3], v[4]});
-            const auto phys = volume_physical.find(tag(bh[1], "an entity tag"));
-            region.push_back(phys != volume_physical.end() ? phys->second : tag(bh[1], "an entity tag"));
+            const auto phys = volume_physical.find(entity);
+            region.push_back(phys != volume_physical.end() ? phys->second : entity);
           }
         }
       }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 
 #include "cvtmesh/engine/error.hpp"
@@ -156,7 +157,7 @@ class FoamFile {
   }
   long label() {
     const double v = real();
-    if (v != std::floor(v) || std::abs(v) > 2147483647.0) fail(pos_, "an integer label");
+    if (v != std::floor(v) || std::abs(v) > std::numeric_limits<int>::max()) fail(pos_, "an integer label");
     return static_cast<long>(v);
   }
   template <class T>

@@ -5,9 +5,9 @@
 #include <iomanip>
 
 #include "cvtmesh/cvtmesh.hpp"
-#include "support/thread_runs.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/parallel.hpp"
+#include "support/thread_runs.hpp"
 
 using namespace cvtmesh;
 

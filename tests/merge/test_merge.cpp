@@ -4,7 +4,6 @@
 #include <set>
 
 #include "cvtmesh/cvtmesh.hpp"
-#include "support/thread_runs.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
@@ -18,6 +17,7 @@
 #include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/merge/restricted_energy.hpp"
 #include "cvtmesh/postprocess/conformity.hpp"
+#include "support/thread_runs.hpp"
 #include "support/linear_field.hpp"
 
 using namespace cvtmesh;

@@ -11,6 +11,7 @@
 #include "cvtmesh/postprocess/openfoam_writer.hpp"
 #include "cvtmesh/postprocess/polymesh_io.hpp"
 #include "support/files.hpp"
+#include "support/fuzz_input.hpp"
 #include "support/polyhedra_vtu.hpp"
 
 using namespace cvtmesh;
@@ -110,14 +111,7 @@ std::string fuzzed_polymesh(const std::string& name) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string dir = scratch("fuzz-" + name);
   std::filesystem::create_directories(dir);
-  std::vector<std::string> part;
-  for (std::size_t begin = 0;;) {
-    const std::size_t end = text.find("\n%%\n", begin);
-    part.push_back(text.substr(begin, end == std::string::npos ? end : end + 1 - begin));
-    if (end == std::string::npos) break;
-    begin = end + 4;
-  }
-  part.resize(5);
+  const std::vector<std::string> part = test::fuzz_input_parts(text, 5);
   const char* file[] = {"points", "faces", "owner", "neighbour", "boundary"};
   for (int k = 0; k < 5; ++k) std::ofstream(dir + "/" + file[k], std::ios::binary) << part[k];
   return dir;
