@@ -13,10 +13,13 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/tetgen_adapter.cpp
   src/field.cpp
   src/delaunay.cpp
+  src/regular.cpp
   src/rvd.cpp
   src/vertex_faces.cpp
   src/energy.cpp
   src/levy_liu.cpp
+  src/convex_function.cpp
+  src/ovt.cpp
   src/evaluation.cpp
   src/sampling.cpp
   src/descent.cpp
@@ -25,15 +28,15 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/seeds_io.cpp
   src/atomic_file.cpp)
 target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
-# CGAL only where the Delaunay triangulation is built.
-set_source_files_properties(src/delaunay.cpp PROPERTIES COMPILE_DEFINITIONS "CGAL_DISABLE_ROUNDING_MATH_CHECK")
+# CGAL only where the Delaunay and regular triangulations are built.
+set_source_files_properties(src/delaunay.cpp src/regular.cpp PROPERTIES COMPILE_DEFINITIONS "CGAL_DISABLE_ROUNDING_MATH_CHECK")
 target_link_libraries(cvtmesh_engine PRIVATE CGAL::CGAL)
 if(ZLIB_FOUND)
   set_property(SOURCE src/vtk_binary.cpp APPEND PROPERTY COMPILE_DEFINITIONS CVTMESH_WITH_ZLIB)
   target_link_libraries(cvtmesh_engine PRIVATE ZLIB::ZLIB)
 endif()
-# CGAL's parallel Delaunay insertion (delaunay.cpp only).
-set_property(SOURCE src/delaunay.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB NOMINMAX)
+# CGAL's parallel insertion (delaunay.cpp and regular.cpp only).
+set_property(SOURCE src/delaunay.cpp src/regular.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB NOMINMAX)
 target_link_libraries(cvtmesh_engine PRIVATE TBB::tbbmalloc)
 # TetGen (AGPL-3) only behind the adapter.
 set_source_files_properties(src/tetgen_adapter.cpp PROPERTIES COMPILE_DEFINITIONS TETLIBRARY)

@@ -23,6 +23,7 @@ cvtmesh_test(test_engine
   engine/test_rvd.cpp
   engine/test_energy.cpp
   engine/test_levy_liu.cpp
+  engine/test_ovt.cpp
   engine/test_solver.cpp
   engine/test_metric_lloyd.cpp)
 

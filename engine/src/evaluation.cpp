@@ -6,7 +6,7 @@
 namespace cvtmesh {
 
 Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds) {
-  const RestrictedDiagram rvd(region, seeds, energy.cutting());
+  const RestrictedDiagram rvd(region, seeds, energy);
   const Neighbours& nb = rvd.neighbours();
   Evaluation ev;
   const int n = rvd.size();

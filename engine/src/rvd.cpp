@@ -1,6 +1,7 @@
 #include "cvtmesh/engine/rvd.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/tolerances.hpp"
@@ -9,6 +10,16 @@ namespace cvtmesh {
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Cutting cutting)
     : RestrictedDiagram(region, seeds, delaunay_neighbours(seeds), cutting) {}
+
+RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds,
+                                     std::optional<PowerSites> power, Cutting cutting)
+    : RestrictedDiagram(region, seeds, power ? regular_neighbours(*power) : delaunay_neighbours(seeds), cutting) {
+  if (power && power->point.size() != seeds.size()) throw std::logic_error("a power diagram needs one site per seed");
+  power_ = std::move(power);
+}
+
+RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, const CellEnergy& energy)
+    : RestrictedDiagram(region, seeds, energy.power_sites(seeds), energy.cutting()) {}
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours,
                                      Cutting cutting)
@@ -56,6 +67,17 @@ ConvexCell RestrictedDiagram::voronoi_cell(int i, const ConvexCell& start) const
     if (cut == ClipResult::Vanished) break;
     if (cut == ClipResult::Clipped) r2 = radius2();
   }
+  return cell;
+}
+
+// Cuts `start` by the power bisectors of every power neighbour of site i (a
+// power cell need not contain its site, so no radius bounds the neighbours
+// that cut it). A hidden or duplicate site has no neighbour and no cell.
+ConvexCell RestrictedDiagram::power_cell(int i, const ConvexCell& start) const {
+  if (neighbours_.count(i) == 0 && seeds_.size() > 1) return ConvexCell();
+  ConvexCell cell = start;
+  for (const int* k = neighbours_.begin(i); k != neighbours_.end(i); ++k)
+    if (cell.clip(power_bisector(*power_, i, *k), PlaneTag::bisector(*k)) == ClipResult::Vanished) break;
   return cell;
 }
 
@@ -110,7 +132,7 @@ void RestrictedDiagram::split_by_tetrahedra(const ConvexCell& c, std::vector<Con
 
 void RestrictedDiagram::cell(int i, std::vector<ConvexCell>& pieces) const {
   pieces.clear();
-  ConvexCell c = voronoi_cell(i, start_);
+  ConvexCell c = power_ ? power_cell(i, start_) : voronoi_cell(i, start_);
   if (c.empty()) return;
   if (cutting_ == Cutting::Tetrahedra) return split_by_tetrahedra(c, pieces);
   if (region_.is_box() || region_.domain->is_convex()) {

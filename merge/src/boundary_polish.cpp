@@ -27,14 +27,14 @@ class BoundaryEnergy {
     const Evaluation start = evaluate(region_, energy_, seeds_);
     for (const CellIntegrals& c : start.cell) initial_.push_back(c.energy);
     std::vector<int> slot, summed;
-    summed_cells(delaunay_neighbours(seeds_), slot, summed);
+    summed_cells(RestrictedDiagram(region_, seeds_, energy_).neighbours(), slot, summed);
     for (int i : summed) offset_ += initial_[i];
   }
 
   Evaluation operator()(const std::vector<Vec3>& x) const {
     std::vector<Vec3> seeds = seeds_;
     for (std::size_t m = 0; m < moving_.size(); ++m) seeds[moving_[m]] = x[m];
-    const RestrictedDiagram rvd(region_, seeds, energy_.cutting());
+    const RestrictedDiagram rvd(region_, seeds, energy_);
     const Neighbours& nb = rvd.neighbours();
     std::vector<int> slot, summed;
     summed_cells(nb, slot, summed);

@@ -26,7 +26,7 @@ double RestrictedEnergy::penalty(int m, const Vec3& x) const {
 Evaluation RestrictedEnergy::operator()(const std::vector<Vec3>& moving) const {
   std::vector<Vec3> seeds = local_;
   std::copy(moving.begin(), moving.end(), seeds.begin());
-  const RestrictedDiagram rvd(Region::of_box(parent_), seeds, energy_.cutting());
+  const RestrictedDiagram rvd(Region::of_box(parent_), seeds, energy_);
   const Neighbours& nb = rvd.neighbours();
   // Vbar u V1: energies and derivatives (V1's energies move with Vbar's seeds).
   std::vector<CellIntegrals> cell(summed_);

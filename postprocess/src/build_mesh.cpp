@@ -270,20 +270,24 @@ double merge_skewed_boundary_faces(CellPolygons& cell, const std::vector<char>& 
 // Where more than four cells meet (seeds on a lattice, or cospherical), each
 // cell's vertex lies on only some of the bisectors through it, and not every
 // seed of that point is a Delaunay neighbour of every other. The vertex is
-// named by all the seeds as near to it as `named[0]` (to rounding), found
-// from `named` outwards through Delaunay neighbours (the seeds of one empty
-// sphere are connected in the triangulation), so that every cell around the
-// point gives it the same name.
-void add_equidistant_seeds(const Vec3& x, const std::vector<Vec3>& seeds, const Neighbours& neighbours,
+// named by all the seeds as near to it as `named[0]` (to rounding; in a power
+// diagram, at the same power distance), found from `named` outwards through
+// the diagram's neighbours (the seeds of one empty sphere are connected in
+// the triangulation), so that every cell around the point gives it the same name.
+void add_equidistant_seeds(const Vec3& x, const std::vector<Vec3>& seeds, const RestrictedDiagram& rvd,
                            std::vector<int>& named) {
+  const Neighbours& neighbours = rvd.neighbours();
   const double r2 = (x - seeds[named[0]]).squaredNorm(), r = std::sqrt(r2);
   const double tolerance = 1e-9 * r + 1e-13 * x.cwiseAbs().maxCoeff();
   const double band = 2 * r * tolerance;  // on squared distances
+  auto equidistant = [&](int j) {
+    if (!rvd.power_sites()) return std::abs((x - seeds[j]).squaredNorm() - r2) <= band;
+    const Plane between = rvd.plane(named[0], j);
+    return std::abs(between.eval(x)) <= tolerance * between.n.norm();  // x within tolerance of the plane
+  };
   for (std::size_t k = 0; k < named.size(); ++k)
     for (const int* j = neighbours.begin(named[k]); j != neighbours.end(named[k]); ++j)
-      if (std::abs((x - seeds[*j]).squaredNorm() - r2) <= band &&
-          std::find(named.begin(), named.end(), *j) == named.end())
-        named.push_back(*j);
+      if (equidistant(*j) && std::find(named.begin(), named.end(), *j) == named.end()) named.push_back(*j);
 }
 
 // The polygons of one seed's cell, pieces joined and vertices named.
@@ -309,7 +313,7 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
         else if (t.kind() == PlaneKind::Wall) atoms.push_back(atom(kWall, t.id()));
         else voi_faces.push_back(t.id());
       }
-      add_equidistant_seeds(piece.vertex(v), seeds, rvd.neighbours(), named);
+      add_equidistant_seeds(piece.vertex(v), seeds, rvd, named);
       for (int j : named) atoms.push_back(atom(kSeed, j));
       bool inner = false;
       if (!voi_faces.empty()) {
@@ -385,9 +389,10 @@ void BoundaryMerge::validate() const {
     throw InputError("the feature angle must be in [0, 90) degrees (got " + std::to_string(feature_angle) + ")");
 }
 
-PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const BoundaryMerge& merge) {
+PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const BoundaryMerge& merge,
+                    std::optional<PowerSites> power) {
   merge.validate();
-  const RestrictedDiagram rvd(region, seeds);
+  const RestrictedDiagram rvd(region, seeds, std::move(power));
   std::optional<BoundaryFacets> facets;
   if (region.domain) facets.emplace(*region.domain);
   const VoiTopology voi{region.domain, facets ? &*facets : nullptr};

@@ -13,11 +13,11 @@
 
 namespace cvtmesh::test {
 
-// The energy of seed i's cell and its neighbours' (the only cells that move
-// with x_i), so that rounding in the other cells does not swamp the difference.
+// The energy of seed i's cell and its neighbours' in the energy's diagram
+// (the only cells that move with x_i), so that rounding in the other cells does not swamp the difference.
 inline double local_energy(const Region& region, const CellEnergy& e, const std::vector<Vec3>& seeds, int i,
                     const Neighbours& nb) {
-  const RestrictedDiagram rvd(region, seeds, e.cutting());
+  const RestrictedDiagram rvd(region, seeds, e);
   std::vector<ConvexCell> pieces;
   std::vector<Vec3> cross(rvd.neighbours().index.size());
   double sum = 0;
@@ -46,13 +46,16 @@ inline double local_difference(const Region& region, const CellEnergy& e, std::v
 
 // |fd - g| <= tolerance max(|g|, 1e-3 max |g|) for every coordinate of every
 // `stride`-th seed: the gradient is that of the energy that is computed.
+// step: of the differences, relative to the cell size (see local_difference;
+// an energy integrated exactly whatever the fan, as OVT's of a polynomial, is
+// smooth over larger steps, which keep rounding out of the difference).
 inline void check_gradient_of(const Region& region, const CellEnergy& e, const std::vector<Vec3>& seeds, int stride,
-                              const std::string& label, double tolerance = 1e-5) {
+                              const std::string& label, double tolerance = 1e-5, double step = 1e-6) {
   const Evaluation ev = evaluate(region, e, seeds);
-  const Neighbours nb = delaunay_neighbours(seeds);
+  const Neighbours nb = RestrictedDiagram(region, seeds, e).neighbours();
   double scale = 0;
   for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
-  const double h = 1e-6 * std::cbrt(region.volume() / seeds.size());
+  const double h = step * std::cbrt(region.volume() / seeds.size());
   for (int i = 0; i < static_cast<int>(seeds.size()); i += stride)
     for (int j = 0; j < 3; ++j) {
       const double fd = local_difference(region, e, seeds, i, j, h, nb);

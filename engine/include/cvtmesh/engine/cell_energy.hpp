@@ -58,6 +58,12 @@ class CellEnergy {
  public:
   virtual ~CellEnergy() = default;
   virtual Cutting cutting() const { return Cutting::Boundary; }
+  /// The weighted sites whose power diagram gives the cells at these seeds
+  /// (OVT, ovt.hpp); nullopt: the seeds' Voronoi diagram.
+  virtual std::optional<PowerSites> power_sites(const std::vector<Vec3>& seeds) const {
+    (void)seeds;
+    return std::nullopt;
+  }
   /// seeds: all N seeds; pieces: seed i's restricted cell; neighbours: the
   /// Delaunay adjacency of seeds. cross: count(i) slots in the order of
   /// neighbours.begin(i), set to dE_i/dx_k (zero where k does not bound the

@@ -1,6 +1,7 @@
-// Voronoi neighbours of seeds, from CGAL's Delaunay triangulation (exact
-// predicates decide the topology). The only translation unit that includes
-// CGAL's triangulation headers is delaunay.cpp.
+// Voronoi neighbours of seeds, from CGAL's Delaunay triangulation, and power
+// neighbours of weighted sites, from its regular triangulation (exact
+// predicates decide the topology). The only translation units that include
+// CGAL's triangulation headers are delaunay.cpp and regular.cpp.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -31,5 +32,28 @@ struct Triangulation {
   std::vector<std::array<int, 4>> tetrahedra;
 };
 Triangulation delaunay_triangulation(const std::vector<Vec3>& seeds);
+
+/// Weighted points (p_i, w_i) of a power diagram, whose cell i is
+///   { y : |y - p_i|^2 - w_i <= |y - p_j|^2 - w_j for every j }.
+/// With p_i = x_i and w_i = 0 it is the Voronoi diagram of the x_i.
+struct PowerSites {
+  std::vector<Vec3> point;
+  std::vector<double> weight;
+};
+
+/// The half-space of cell i against site k: half the power difference,
+/// (|y - p_i|^2 - w_i - |y - p_k|^2 + w_k) / 2 <= 0, which is bisector(p_i, p_k)
+/// for equal weights. Planes i|k and k|i are exact negatives of each other.
+inline Plane power_bisector(const PowerSites& s, int i, int k) {
+  const Vec3 &pi = s.point[i], &pk = s.point[k];
+  const Vec3 n = pk - pi;
+  return Plane{n, 0.5 * (n.dot(pk + pi) - (s.weight[k] - s.weight[i]))};
+}
+
+/// The power neighbours of each site (the regular triangulation's edges); a
+/// hidden site (its cell is empty) or a duplicate of an earlier one has none.
+Neighbours regular_neighbours(const PowerSites& sites);
+/// The neighbours and the finite tetrahedra of the regular triangulation.
+Triangulation regular_triangulation(const PowerSites& sites);
 
 }  // namespace cvtmesh

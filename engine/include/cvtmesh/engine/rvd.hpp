@@ -10,7 +10,12 @@
 //   the same cell).
 // - Cutting::Tetrahedra (an energy piecewise constant per VOI tetrahedron):
 //   every cell is cut into the VOI tetrahedra it meets, as boundary cells are.
+//
+// Given power sites (an energy whose cells are a power diagram, ovt.hpp), the
+// cells are those of the sites' power diagram, restricted in the same way;
+// seed i still names cell i (and must lie in it: probes of the VOI use it).
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "cvtmesh/engine/cell_energy.hpp"
@@ -28,10 +33,21 @@ class RestrictedDiagram {
   /// With the seeds' Delaunay neighbours already computed.
   RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours,
                     Cutting cutting = Cutting::Boundary);
+  /// The power diagram of `power` (one site per seed) if given, else the seeds' Voronoi diagram.
+  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, std::optional<PowerSites> power,
+                    Cutting cutting = Cutting::Boundary);
+  /// The diagram an energy integrates over (CellEnergy::power_sites and cutting).
+  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, const CellEnergy& energy);
 
   const Neighbours& neighbours() const { return neighbours_; }
   const Region& region() const { return region_; }
   int size() const { return static_cast<int>(seeds_.size()); }
+
+  /// The half-space of cell i against cell k: their bisector, or power bisector.
+  Plane plane(int i, int k) const {
+    return power_ ? power_bisector(*power_, i, k) : bisector(seeds_[i], seeds_[k]);
+  }
+  const std::optional<PowerSites>& power_sites() const { return power_; }
 
   /// The pieces of seed i's restricted cell; empty where the cell vanished.
   /// Thread-safe: cells are independent.
@@ -39,11 +55,13 @@ class RestrictedDiagram {
 
  private:
   ConvexCell voronoi_cell(int i, const ConvexCell& start) const;
+  ConvexCell power_cell(int i, const ConvexCell& start) const;
   bool touches_boundary(const ConvexCell& cell) const;
   void split_by_tetrahedra(const ConvexCell& cell, std::vector<ConvexCell>& pieces) const;
 
   Region region_;
   const std::vector<Vec3>& seeds_;
+  std::optional<PowerSites> power_;
   Neighbours neighbours_;
   Cutting cutting_;
   ConvexCell start_;  // the polytope every cell is cut from

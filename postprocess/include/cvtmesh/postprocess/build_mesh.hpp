@@ -5,8 +5,10 @@
 // vanish, bisector faces are merged and lose the vertices that inner VOI
 // faces introduced.
 #pragma once
+#include <optional>
 #include <vector>
 
+#include "cvtmesh/engine/delaunay.hpp"
 #include "cvtmesh/engine/region.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
 
@@ -30,7 +32,10 @@ struct BoundaryMerge {
   void validate() const;
 };
 
-/// seeds: N points. Returns one cell per seed whose restricted cell is not empty.
-PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const BoundaryMerge& merge = {});
+/// seeds: N points. Returns one cell per seed whose restricted cell is not
+/// empty: of the seeds' Voronoi diagram, or of the power diagram of `power`
+/// (one site per seed; CellEnergy::power_sites).
+PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const BoundaryMerge& merge = {},
+                    std::optional<PowerSites> power = std::nullopt);
 
 }  // namespace cvtmesh

@@ -1,0 +1,120 @@
+#include "cvtmesh/engine/ovt.hpp"
+
+#include <cmath>
+
+#include "cvtmesh/engine/cubature.hpp"
+#include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/engine/parallel.hpp"
+
+namespace cvtmesh {
+
+PowerSites ovt_sites(const ConvexFunction& f, const std::vector<Vec3>& seeds) {
+  PowerSites s;
+  s.point.resize(seeds.size());
+  s.weight.resize(seeds.size());
+  parallel_for(seeds.size(), [&](std::size_t i) {
+    const Vec3& x = seeds[i];
+    const Vec3 g = f.gradient(x);
+    s.point[i] = 0.5 * g;                                     // eq. (13)
+    s.weight[i] = 0.25 * g.squaredNorm() + f.value(x) - g.dot(x);
+  });
+  return s;
+}
+
+namespace {
+
+class OvtEnergy : public CellEnergy {
+ public:
+  OvtEnergy(const OvtModel& model, Derivatives derivatives, Moments moments)
+      : model_(model), derivatives_(derivatives), moments_(moments), rule_(grundmann_moeller(3, 5)) {}
+
+  std::optional<PowerSites> power_sites(const std::vector<Vec3>& seeds) const override {
+    return ovt_sites(model_.function(), seeds);
+  }
+
+  CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
+                          const Neighbours& neighbours, Vec3* cross) const override {
+    const ConvexFunction& f = model_.function();
+    const Vec3& xi = seeds[i];
+    CellIntegrals out;
+    if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());  // no facet terms (eq. 16)
+    if (pieces.empty()) return out;
+    const double fi = f.value(xi);
+    const Vec3 gi = f.gradient(xi);
+    Vec3 first = Vec3::Zero();  // int (y - x_i)
+    Mat3 second = Mat3::Zero();  // int (y - x_i)(y - x_i)^T
+    for (const ConvexCell& piece : pieces) {
+      const Vec3 apex = piece.vertex_mean();
+      for (int face = 0; face < piece.face_count(); ++face) {
+        const int* loop = piece.face_begin(face);
+        for (int k = 1; k + 1 < piece.face_size(face); ++k) {
+          const Vec3 t[4] = {apex, piece.vertex(loop[0]), piece.vertex(loop[k]), piece.vertex(loop[k + 1])};
+          const double vol = tet_volume(t[0], t[1], t[2], t[3]);
+          for (std::size_t q = 0; q < rule_.weight.size(); ++q) {
+            const auto& l = rule_.barycentric[q];
+            const Vec3 y = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
+            const Vec3 d = y - xi;
+            const double w = rule_.weight[q] * vol, wr = w * model_.density(y);
+            out.energy += wr * (f.value(y) - fi - gi.dot(d));  // eq. (22)
+            out.volume += w;
+            out.mass += wr;
+            out.moment += wr * y;
+            first += w * d;
+            if (moments_ == Moments::Second) second += w * d * d.transpose();
+          }
+        }
+      }
+    }
+    if (out.volume > 0) {
+      const Vec3 m = first / out.volume;
+      out.centroid = xi + m;
+      if (moments_ == Moments::Second) out.covariance = second / out.volume - m * m.transpose();
+    }
+    if (derivatives_ != Derivatives::None) {
+      const Mat3 H = f.hessian(xi);
+      out.gradient = H * (out.mass * xi - out.moment);  // eq. (16)
+      out.hessian = out.mass * H;
+    }
+    return out;
+  }
+
+ private:
+  const OvtModel& model_;
+  Derivatives derivatives_;
+  Moments moments_;
+  SimplexRule rule_;
+};
+
+}  // namespace
+
+OvtModel::OvtModel(const ConvexFunction& f, Field::Scalar rho) : f_(f), rho_(std::move(rho)) {}
+
+std::unique_ptr<CellEnergy> OvtModel::make(int p, Derivatives derivatives, Moments moments) const {
+  if (p != 2) throw InputError("the ovt energy has no power p: p must be 2 (got " + std::to_string(p) + ")");
+  return std::make_unique<OvtEnergy>(*this, derivatives, moments);
+}
+
+std::unique_ptr<CellEnergy> OvtModel::lloyd() const {
+  return std::make_unique<OvtEnergy>(*this, Derivatives::None, Moments::First);
+}
+
+Field OvtModel::size_field() const {
+  const ConvexFunction& f = f_;
+  const Field::Scalar rho = rho_;
+  Field field = Field::isotropic("ovt:" + f.name(), [&f, rho](const Vec3& y) {
+    const Mat3 H = f.hessian(y);
+    // A floor where Hess f is singular (g3 on z = 0), so that the density stays positive.
+    const double det = std::max(H.determinant(), 1e-12 * std::pow(std::max(H.trace() / 3, 1e-300), 3));
+    return (rho ? rho(y) : 1.0) * std::cbrt(det);
+  });
+  field.set_length_scale(f.length_scale());
+  return field;
+}
+
+Field::Scalar ovt_sizing_density(const ConvexFunction& f, Field::Scalar h) {
+  return [&f, h = std::move(h)](const Vec3& y) {  // eq. (25), n = 3
+    return 1.0 / (std::cbrt(f.hessian(y).determinant()) * std::pow(std::abs(h(y)), 5));
+  };
+}
+
+}  // namespace cvtmesh
