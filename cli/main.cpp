@@ -6,16 +6,19 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cases.hpp"
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/levy_liu.hpp"
+#include "cvtmesh/engine/ovt.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/seeds_io.hpp"
 #include "cvtmesh/engine/surface_io.hpp"
@@ -59,7 +62,9 @@ void print_progress(const Progress& pr, bool terminal) {
 }
 
 struct RunArgs {
-  std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs";
+  std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs", energy = "lp-cvt",
+              function;
+  double sizing = 0;
   std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches;
   int seeds = 1000, p = 2, threads = 0, max_iter = SolverOptions{}.max_iterations,
       lloyd_iter = SolverOptions{}.lloyd_iterations;
@@ -84,7 +89,7 @@ struct RunArgs {
 };
 
 struct EnergyArgs {
-  std::string domain = "box", field = "iso", method = "exact", seeds_in, gradient_out;
+  std::string domain = "box", field = "iso", method = "exact", seeds_in, gradient_out, energy = "lp-cvt", function;
   int p = 2, threads = 0;
 };
 
@@ -96,6 +101,15 @@ void check_writable(const std::string& path, const char* option) {
   if (!std::filesystem::is_directory(parent) || ::access(parent.c_str(), W_OK) != 0)
     throw InputError(std::string(option) + " " + path + ": the directory " + parent.string() +
                      " does not exist or is not writable");
+}
+
+// --energy and --function: the convex function when the energy is ovt.
+bool ovt_energy(const std::string& energy, const std::string& function) {
+  if (energy != "lp-cvt" && energy != "ovt")
+    throw InputError("--energy must be lp-cvt or ovt (got '" + energy + "')");
+  if (energy == "ovt" && function.empty()) throw InputError("--energy ovt needs --function (g1, g2, g3 or aspect:A)");
+  if (energy != "ovt" && !function.empty()) throw InputError("--function is the ovt energy's: give --energy ovt");
+  return energy == "ovt";
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -118,9 +132,17 @@ int run(RunArgs a, const CLI::App& cmd) {
   check_writable(a.report, "--report");
   check_writable(a.seeds_out, "--seeds-out");
   check_writable(a.openfoam, "--openfoam");
+  const bool ovt = ovt_energy(a.energy, a.function);
+  if (ovt && cmd.count("--field")) throw InputError("--field is the lp-cvt energy's: the ovt energy follows --function");
+  if (!ovt && cmd.count("--sizing")) throw InputError("--sizing is the ovt energy's: give --energy ovt");
+  if (cmd.count("--sizing") && !(a.sizing > 0 && std::isfinite(a.sizing)))
+    throw InputError("--sizing must be a positive length (got " + std::to_string(a.sizing) + ")");
   const Domain domain = load_domain(a.domain, a.tetgen);
-  const Field field = make_field(a.field, domain);
+  const Field field = make_field(ovt ? "iso" : a.field, domain);
+  const std::optional<ConvexFunction> function =
+      ovt ? std::optional<ConvexFunction>(make_convex_function(a.function, domain)) : std::nullopt;
   Options opt;
+  if (a.sizing > 0) opt.ovt.sizing = [h = a.sizing](const Vec3&) { return h; };
   opt.method = parse_method(a.method);
   opt.seeds = a.seeds;
   opt.threads = a.threads;
@@ -166,7 +188,7 @@ int run(RunArgs a, const CLI::App& cmd) {
     return !interrupted;
   };
   stop_on_interrupt();
-  const Result res = mesh(domain, field, opt);
+  const Result res = function ? mesh(domain, *function, opt) : mesh(domain, field, opt);
   if (!a.quiet && terminal) std::fputc('\n', stderr);
   if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data, a.ascii ? VtuEncoding::Ascii : VtuEncoding::Binary);
   if (!a.openfoam.empty()) write_openfoam(a.openfoam, res.mesh, a.openfoam_binary);
@@ -179,21 +201,29 @@ int run(RunArgs a, const CLI::App& cmd) {
   return r.valid ? 0 : 1;
 }
 
-int energy(const EnergyArgs& a) {
+int energy(const EnergyArgs& a, const CLI::App& cmd) {
+  const bool ovt = ovt_energy(a.energy, a.function);
+  if (ovt && cmd.count("--field")) throw InputError("--field is the lp-cvt energy's: the ovt energy follows --function");
   const Domain domain = load_domain(a.domain);
-  const Field field = make_field(a.field, domain);
+  const Field field = make_field(ovt ? "iso" : a.field, domain);
   SolverOptions check;
   check.p = a.p;
   check.validate();
-  validate_field(field, domain, a.p);
+  if (ovt && a.p != 2) throw InputError("the ovt energy has no power p: --p must be 2 (got " + std::to_string(a.p) + ")");
+  const std::optional<ConvexFunction> function =
+      ovt ? std::optional<ConvexFunction>(make_convex_function(a.function, domain)) : std::nullopt;
+  if (function) check_convexity(*function, domain);
+  else validate_field(field, domain, a.p);
   const std::vector<Vec3> seeds = read_points(a.seeds_in);
   const Method method = parse_method(a.method);
   if (method == Method::Hierarchical)
     throw InputError("--method hierarchical: the energy at given seeds is the exact method's (use exact or levy-liu)");
+  if (ovt && method != Method::Exact) throw InputError("the ovt energy runs with --method exact");
   const ThreadLimit limit(a.threads);
-  const std::unique_ptr<EnergyModel> model = method == Method::LevyLiu
-                                                 ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, domain))
-                                                 : std::unique_ptr<EnergyModel>(new LpModel(field));
+  const std::unique_ptr<EnergyModel> model =
+      function ? std::unique_ptr<EnergyModel>(new OvtModel(*function))
+      : method == Method::LevyLiu ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, domain))
+                                  : std::unique_ptr<EnergyModel>(new LpModel(field));
   const Evaluation ev = evaluate(Region::voi(domain), *model->at(a.p, Derivatives::Total), seeds);
   if (!a.gradient_out.empty()) write_points(a.gradient_out, ev.gradient);
   std::printf("energy %.17g\n", ev.energy);
@@ -266,13 +296,21 @@ int main(int argc, char** argv) {
                  ", p=" + std::to_string(c.p) + "): " + c.what;
   run_cmd->add_option("--case", ra.case_name, case_help);
   run_cmd->add_option("--domain", ra.domain,
-                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere-hole | cube20 | a tetrahedral mesh "
+                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere | sphere-hole | cube20 | a tetrahedral mesh "
                       "(.node/.ele, .mesh, .msh, .vtu, .vtk) | a closed surface (.stl, .off, .obj)")
       ->capture_default_str();
   run_cmd->add_option("--tetgen", ra.tetgen, "TetGen switches for a surface domain (quality: q, volume bound: a)")
       ->capture_default_str();
   run_cmd->add_option("--field", ra.field, "iso | constant | radial[:cx,cy,cz] | levy | cylinder | periodic | periodic-radial")
       ->capture_default_str();
+  run_cmd->add_option("--energy", ra.energy,
+                      "lp-cvt (cells follow --field) | ovt (Optimal Voronoi Tessellation: power cells follow the "
+                      "Hessian of --function)")
+      ->capture_default_str();
+  run_cmd->add_option("--function", ra.function,
+                      "ovt: the convex function, g1 (4x^2+y^2+z^2) | g2 (x^4+y^4+z^4+(x-3)^2+(y-3)^2+(z-3)^2) | "
+                      "g3 (x^2+y^2+z^4) | aspect:A (A^2x^2+y^2+z^2)");
+  run_cmd->add_option("--sizing", ra.sizing, "ovt: cells of about this edge length everywhere (eq. 25)");
   run_cmd->add_option("--seeds", ra.seeds, "number of seeds N")->capture_default_str();
   run_cmd->add_option("--p", ra.p, "the power p of the Lp energy, even >= 2")->capture_default_str();
   run_cmd->add_option("--method", ra.method, "exact | hierarchical | levy-liu (the exact method on the baseline energy of Levy and Liu, M constant per VOI tetrahedron)")->capture_default_str();
@@ -344,10 +382,12 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", ra.quiet, "no progress lines on stderr");
 
   EnergyArgs ea;
-  CLI::App* energy_cmd = app.add_subcommand("energy", "evaluate f_CVT and its gradient at given seeds");
+  CLI::App* energy_cmd = app.add_subcommand("energy", "evaluate f_CVT (or E_OVT) and its gradient at given seeds");
   energy_cmd->add_option("--domain", ea.domain, "as for run")->capture_default_str();
   energy_cmd->add_option("--field", ea.field, "as for run")->capture_default_str();
   energy_cmd->add_option("--p", ea.p, "the power p")->capture_default_str();
+  energy_cmd->add_option("--energy", ea.energy, "lp-cvt | ovt (E_OVT of --function)")->capture_default_str();
+  energy_cmd->add_option("--function", ea.function, "ovt: the convex function, as for run");
   energy_cmd->add_option("--method", ea.method, "exact (the continuous Lp-CVT energy) | levy-liu")->capture_default_str();
   energy_cmd->add_option("--seeds-in", ea.seeds_in, "seeds, one 'x y z' per line")->required();
   energy_cmd->add_option("--gradient-out", ea.gradient_out, "the gradient, one line per seed");
@@ -376,7 +416,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run(ra, *run_cmd);
     if (*check_cmd) return check(ca);
-    return energy(ea);
+    return energy(ea, *energy_cmd);
   } catch (const cvtmesh::InputError& e) {
     std::cerr << "cvtmesh: error: " << e.what() << "\n";
     return 2;

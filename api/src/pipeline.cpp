@@ -6,6 +6,7 @@
 #include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/levy_liu.hpp"
+#include "cvtmesh/engine/ovt.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/kdtree/vegas.hpp"
@@ -150,10 +151,14 @@ Statistics Statistics::of(const std::vector<double>& v) {
   return s;
 }
 
-Result mesh(const Domain& domain, const Field& field, const Options& options) {
-  options.validate();
-  check_memory(domain, options);
-  validate_field(field, domain, options.solver.p);
+namespace {
+
+// The pipeline for one energy model: the seeds optimised by the method, the
+// mesh of the model's diagram, the report. `sampling` gives the first seeds'
+// density; `field` is the Lp field that the hierarchical method needs (null
+// for OVT, which runs the exact method only).
+Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field& sampling, const Field* field,
+                    const Options& options) {
   const ThreadLimit limit(options.threads);
   const auto start = std::chrono::steady_clock::now();
   const Region region = Region::voi(domain);
@@ -174,20 +179,18 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
 
   Result out;
   SolveResult solved;
-  const std::unique_ptr<EnergyModel> model = options.method == Method::LevyLiu
-                                                 ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, domain))
-                                                 : std::unique_ptr<EnergyModel>(new LpModel(field));
   if (whole_voi) {
     std::vector<Vec3> seeds = options.initial_seeds.empty()
-                                  ? sample_seeds(domain, field, options.seeds, options.random_seed)
+                                  ? sample_seeds(domain, sampling, options.seeds, options.random_seed)
                                   : options.initial_seeds;
-    solved = optimise(std::move(seeds), region, *model, timed.solver);
+    solved = optimise(std::move(seeds), region, model, timed.solver);
     out.seeds = std::move(solved.seeds);
   } else {
-    out.seeds = hierarchical_seeds(domain, field, timed, out.report);
+    out.seeds = hierarchical_seeds(domain, *field, timed, out.report);
   }
-  const Evaluation ev = evaluate(region, *model->at(options.solver.p, Derivatives::Total, Moments::Second), out.seeds);
-  out.mesh = build_mesh(region, out.seeds, options.boundary);
+  const std::unique_ptr<CellEnergy> final_energy = model.at(options.solver.p, Derivatives::Total, Moments::Second);
+  const Evaluation ev = evaluate(region, *final_energy, out.seeds);
+  out.mesh = build_mesh(region, out.seeds, options.boundary, final_energy->power_sites(out.seeds));
   out.report.cleaning = clean_mesh(out.mesh, options.clean);
   const MeshCheck check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);
 
@@ -212,8 +215,8 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
 
   Report& r = out.report;
   r.method = options.method;
+  r.energy_model = model.name();
   r.domain = domain.source();
-  r.field = field.name();
   r.seeds = static_cast<int>(out.seeds.size());
   r.cells = cells;
   r.p = options.solver.p;
@@ -237,6 +240,40 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   r.history = std::move(solved.history);
   r.quality = std::move(quality.stats);
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace
+
+Result mesh(const Domain& domain, const Field& field, const Options& options) {
+  options.validate();
+  check_memory(domain, options);
+  validate_field(field, domain, options.solver.p);
+  const std::unique_ptr<EnergyModel> model = options.method == Method::LevyLiu
+                                                 ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, domain))
+                                                 : std::unique_ptr<EnergyModel>(new LpModel(field));
+  Result out = run_pipeline(domain, *model, field, &field, options);
+  out.report.field = field.name();
+  return out;
+}
+
+Result mesh(const Domain& domain, const ConvexFunction& f, const Options& options) {
+  options.validate();
+  if (options.method != Method::Exact)
+    throw InputError(std::string("the ovt energy runs with the exact method (got --method ") +
+                     to_string(options.method) + ")");
+  if (options.solver.p != 2)
+    throw InputError("the ovt energy has no power p: p must be 2 (got " + std::to_string(options.solver.p) + ")");
+  if (options.ovt.density && options.ovt.sizing)
+    throw InputError("ovt: a density modulation and a sizing field exclude each other (eq. 25 sets the density)");
+  check_memory(domain, options);
+  check_convexity(f, domain);
+  const Field::Scalar rho = options.ovt.sizing ? ovt_sizing_density(f, options.ovt.sizing) : options.ovt.density;
+  const OvtModel model(f, rho);
+  const Field sizes = model.size_field();
+  validate_field(sizes, domain, 2);
+  Result out = run_pipeline(domain, model, sizes, nullptr, options);
+  out.report.field = f.name();
   return out;
 }
 

@@ -13,6 +13,7 @@ nlohmann::json stats(const Statistics& s) {
 std::string report_json(const Report& r) {
   nlohmann::json j;
   j["method"] = to_string(r.method);
+  j["energy_model"] = r.energy_model;
   j["domain"] = r.domain;
   j["field"] = r.field;
   j["seeds"] = r.seeds;

@@ -128,6 +128,30 @@ Domain make_sphere_hole(double hole) {
   return tetrahedralize(s, switches_for(volume, 6000), "sphere-hole");
 }
 
+Domain make_sphere(double radius, int tets) {
+  const int nphi = 40, ntheta = 20;
+  Surface s;
+  s.point.emplace_back(0, 0, radius);
+  for (int i = 1; i < ntheta; ++i) {
+    const double th = M_PI * i / ntheta;
+    for (int k = 0; k < nphi; ++k) {
+      const double ph = 2 * M_PI * k / nphi;
+      s.point.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::sin(th) * std::sin(ph),
+                           radius * std::cos(th));
+    }
+  }
+  const int south = static_cast<int>(s.point.size());
+  s.point.emplace_back(0, 0, -radius);
+  auto ring = [&](int i, int k) { return 1 + (i - 1) * nphi + (k % nphi); };
+  for (int k = 0; k < nphi; ++k) {
+    s.facet.push_back({0, ring(1, k), ring(1, k + 1)});
+    s.facet.push_back({south, ring(ntheta - 1, k + 1), ring(ntheta - 1, k)});
+  }
+  for (int i = 1; i + 1 < ntheta; ++i)
+    for (int k = 0; k < nphi; ++k) add_quad(s, ring(i, k), ring(i + 1, k), ring(i + 1, k + 1), ring(i, k + 1));
+  return tetrahedralize(s, switches_for(4.0 / 3.0 * M_PI * radius * radius * radius, tets), "sphere");
+}
+
 Domain make_box(const Box& box, int tets) {
   return make_grid(box, cells_for(box.hi - box.lo, tets), "box");
 }

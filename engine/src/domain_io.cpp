@@ -176,6 +176,7 @@ Domain load_domain(const std::string& spec, const std::string& surface_switches)
     return make_torus(v[0], v[1]);
   }
   if (spec == "sphere-hole") return make_sphere_hole();
+  if (spec == "sphere") return make_sphere();
   if (spec == "cube20") return make_cube_grid(20);
   if (has_extension(spec, ".node") || has_extension(spec, ".ele")) return read_tetgen(spec);
   if (has_extension(spec, ".mesh")) return read_medit(spec);
@@ -184,7 +185,7 @@ Domain load_domain(const std::string& spec, const std::string& surface_switches)
   if (has_extension(spec, ".stl") || has_extension(spec, ".off") || has_extension(spec, ".obj"))
     return tetrahedralize_surface(spec, surface_switches);
   throw InputError("unknown domain '" + spec +
-                   "' (expected box[:x0,y0,z0,x1,y1,z1], torus[:R,r], sphere-hole, cube20, "
+                   "' (expected box[:x0,y0,z0,x1,y1,z1], torus[:R,r], sphere, sphere-hole, cube20, "
                    "a .node/.ele/.mesh/.msh/.vtu/.vtk file or a .stl/.off/.obj surface)");
 }
 

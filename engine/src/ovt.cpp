@@ -23,6 +23,12 @@ PowerSites ovt_sites(const ConvexFunction& f, const std::vector<Vec3>& seeds) {
 
 namespace {
 
+// det Hess f, with a floor where it is singular (g3 on z = 0), so that the
+// densities built from it stay positive and finite.
+double floored_determinant(const Mat3& H) {
+  return std::max(H.determinant(), 1e-12 * std::pow(std::max(H.trace() / 3, 1e-300), 3));
+}
+
 class OvtEnergy : public CellEnergy {
  public:
   OvtEnergy(const OvtModel& model, Derivatives derivatives, Moments moments)
@@ -102,10 +108,7 @@ Field OvtModel::size_field() const {
   const ConvexFunction& f = f_;
   const Field::Scalar rho = rho_;
   Field field = Field::isotropic("ovt:" + f.name(), [&f, rho](const Vec3& y) {
-    const Mat3 H = f.hessian(y);
-    // A floor where Hess f is singular (g3 on z = 0), so that the density stays positive.
-    const double det = std::max(H.determinant(), 1e-12 * std::pow(std::max(H.trace() / 3, 1e-300), 3));
-    return (rho ? rho(y) : 1.0) * std::cbrt(det);
+    return (rho ? rho(y) : 1.0) * std::cbrt(floored_determinant(f.hessian(y)));
   });
   field.set_length_scale(f.length_scale());
   return field;
@@ -113,7 +116,7 @@ Field OvtModel::size_field() const {
 
 Field::Scalar ovt_sizing_density(const ConvexFunction& f, Field::Scalar h) {
   return [&f, h = std::move(h)](const Vec3& y) {  // eq. (25), n = 3
-    return 1.0 / (std::cbrt(f.hessian(y).determinant()) * std::pow(std::abs(h(y)), 5));
+    return 1.0 / (std::cbrt(floored_determinant(f.hessian(y))) * std::pow(std::abs(h(y)), 5));
   };
 }
 

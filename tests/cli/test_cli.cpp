@@ -113,6 +113,41 @@ TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu") {
   CHECK(json.find("\"status\": \"converged\"") != std::string::npos);
 }
 
+TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejected by name") {
+  const std::string seeds = write_file("ovt_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
+  const std::string grad = scratch("ovt_grad.xyz");
+  const Outcome e = run("energy --energy ovt --function g1 --seeds-in " + seeds + " --gradient-out " + grad);
+  REQUIRE(e.code == 0);
+  const std::string last = e.out.substr(e.out.rfind(' ') + 1);
+  CHECK(last.size() >= 17);
+  CHECK(std::stod(last) > 0);
+  const std::string g = slurp(grad);
+  CHECK(std::count(g.begin(), g.end(), '\n') == 4);
+  CHECK(run("energy --energy ovt --function g1 --seeds-in " + seeds).out == e.out);
+
+  const std::string mesh = scratch("ovt.vtu"), report = scratch("ovt.json");
+  const Outcome o = run("run --quiet --energy ovt --function aspect:4 --domain torus --seeds 300 --out " + mesh +
+                        " --report " + report);
+  REQUIRE(o.code == 0);
+  CHECK(o.out.find("exact: 300 cells") != std::string::npos);
+  const std::string json = slurp(report);
+  CHECK(json.find("\"energy_model\": \"ovt\"") != std::string::npos);
+  CHECK(json.find("\"field\": \"aspect:4\"") != std::string::npos);
+  CHECK(json.find("\"status\": \"converged\"") != std::string::npos);
+  CHECK(json.find("\"valid\": true") != std::string::npos);
+  CHECK(run("check " + mesh).code == 0);
+
+  check_rejected("--energy ovt", "--energy ovt needs --function");
+  check_rejected("--function g1", "--function is the ovt energy's");
+  check_rejected("--energy ovt --function g9", "unknown convex function 'g9'");
+  check_rejected("--energy ovt --function g1 --p 4", "the ovt energy has no power p");
+  check_rejected("--energy ovt --function g1 --method hierarchical", "the ovt energy runs with the exact method");
+  check_rejected("--energy ovt --function g1 --field radial", "--field is the lp-cvt energy's");
+  check_rejected("--energy ovt --function g1 --sizing -1", "--sizing must be a positive length");
+  check_rejected("--sizing 0.1", "--sizing is the ovt energy's");
+  check_rejected("--energy power", "--energy must be lp-cvt or ovt");
+}
+
 TEST_CASE("Lloyd stays on the Euclidean cells of a uniform anisotropy with --euclidean-lloyd") {
   // At N = 1000 the metric's start ends 4-13% lower over random seeds 1-5 (at
   // N = 300 the two are within the spread of local minima).
@@ -156,7 +191,7 @@ TEST_CASE("--help documents every option") {
   CHECK(o.code == 0);
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
                           "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "--boundary-skewness",
-                          "--feature-angle", "--no-quality", "test5-constant", "BD"})
+                          "--feature-angle", "--no-quality", "--energy", "--function", "--sizing", "test5-constant", "BD"})
     CHECK(o.out.find(opt) != std::string::npos);
 }
 

@@ -6,12 +6,18 @@
 //   cvtmesh::Options opt;  opt.seeds = 5000;  opt.solver.p = 4;
 //   cvtmesh::Result r = cvtmesh::mesh(voi, field, opt);
 //   cvtmesh::write_vtu("out.vtu", r.mesh, r.cell_data);
+//
+// or, with cells that follow the Hessian of a convex function (OVT):
+//
+//   cvtmesh::ConvexFunction f = cvtmesh::make_convex_function("g1", voi);
+//   cvtmesh::Result r = cvtmesh::mesh(voi, f, opt);
 #pragma once
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "cvtmesh/engine/convex_function.hpp"
 #include "cvtmesh/engine/domain.hpp"
 #include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/error.hpp"
@@ -57,6 +63,15 @@ struct Progress {
   const HierarchyProgress* hierarchy = nullptr;  ///< hierarchical method: leaves and merges done
 };
 
+/// The Optimal Voronoi Tessellation's own settings (mesh with a ConvexFunction, engine/ovt.hpp).
+struct OvtOptions {
+  /// rho of eq. (22), modulating the approximation error (empty: 1).
+  Field::Scalar density;
+  /// A sizing field h: cells of volume about h^3, through rho of eq. (25)
+  /// (empty: the sizes that f's Hessian gives, eq. 20). Excludes density.
+  Field::Scalar sizing;
+};
+
 /// The hierarchical method's own settings (IV-D).
 struct HierarchicalOptions {
   int depth = 8;                  ///< kd-tree levels at most: 1 is one leaf, d up to 2^(d-1) leaves
@@ -77,6 +92,7 @@ struct Options {
   /// with the seeds reached (status time_limit); the mesh is built from them.
   double time_limit = 0;
   HierarchicalOptions hierarchical;  ///< the hierarchical method's own settings
+  OvtOptions ovt;                    ///< OVT's own settings (mesh with a ConvexFunction)
   /// Both methods: welding of the sliver faces and tiny edges clipping leaves.
   /// Off by default: the exact diagram has planar faces orthogonal to the seed
   /// vectors, which welding gives up for larger smallest faces and edges.
@@ -110,7 +126,8 @@ struct Statistics {
 
 struct Report {
   Method method = Method::Exact;
-  std::string domain, field;
+  std::string energy_model = "lp-cvt";  ///< lp-cvt, levy-liu or ovt
+  std::string domain, field;            ///< field: the Lp field's name, or ovt's convex function
   int seeds = 0, cells = 0, p = 2, threads = 0;
   double energy = 0;
   double domain_volume = 0, cells_volume = 0;
@@ -147,6 +164,11 @@ struct Result {
 
 /// Runs the whole pipeline. Throws InputError for invalid options or fields.
 Result mesh(const Domain& domain, const Field& field, const Options& options);
+/// The same with the OVT energy of the convex function f (Budninskiy et
+/// al. 2016): power cells that follow Hess f, modulated by options.ovt. The
+/// exact method only; p must be 2 (E_OVT has no power). Throws InputError
+/// where f is not convex on the domain.
+Result mesh(const Domain& domain, const ConvexFunction& f, const Options& options);
 
 /// The report as a JSON document.
 std::string report_json(const Report& report);

@@ -10,6 +10,8 @@ Domain make_box(const Box& box, int tets = 3000);
 Domain make_torus(double R, double r, int tets = 4000);
 /// Test 2: the unit sphere drilled along z by a cylinder of radius `hole` (TetGen).
 Domain make_sphere_hole(double hole = 0.3);
+/// A ball of the given radius about the origin (TetGen), the VOI of OVT's Fig. 10.
+Domain make_sphere(double radius = 1, int tets = 6000);
 /// Test 5: [0,1]^3 split into n^3 hexahedra, each split into 6 tetrahedra (Kuhn).
 Domain make_cube_grid(int n = 20);
 
