@@ -26,6 +26,13 @@ int main(int argc, char** argv) {
   CLI::App* table3 = app.add_subcommand("table3", "Table III: TR, TC, BD at N = 100,000; LL, exact, H8; ratios and pictures");
   CLI::App* table4 = app.add_subcommand("table4", "Table IV: cube20, radial/constant/periodic, N = 10,000; LL, H1, H4");
   CLI::App* quick = app.add_subcommand("quick", "Tables III and IV at N = 500 and 300, one run each");
+  CLI::App* ovt = app.add_subcommand(
+      "ovt", "the OVT paper: error rate N^(-2/3) (Fig. 4), cell aspect in a ball (Fig. 10), a Lloyd iteration at 30,000 sites");
+  ovt->add_option("--seeds", args.seeds, "Fig. 4 sweeps N from 1,000 up to this (default 100,000)");
+  ovt->add_option("--threads", args.threads, "threads (default: all cores)");
+  ovt->add_option("--repeats", args.repeats, "timed repetitions of the Lloyd iteration, the median is reported")
+      ->capture_default_str();
+  ovt->add_option("--out-dir", args.out_dir, "where the JSON and the pictures go (default: .)");
   for (CLI::App* sub : {table3, table4, quick}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the table's)");
     sub->add_option("--threads", args.threads, "threads (default 2)");
@@ -56,6 +63,7 @@ int main(int argc, char** argv) {
                                : *table3 ? cvtmesh::bench::tables("table3", args)
                                : *table4 ? cvtmesh::bench::tables("table4", args)
                                : *quick  ? cvtmesh::bench::tables("quick", args)
+                               : *ovt    ? cvtmesh::bench::ovt(args)
                                          : cvtmesh::bench::depths(args);
     std::cout << out.dump(2) << std::endl;
   } catch (const std::exception& e) {

@@ -32,7 +32,7 @@ cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality
   postprocess/test_boundary_merge.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_api)
-cvtmesh_test(test_api api/test_regression.cpp api/test_degenerate.cpp)
+cvtmesh_test(test_api api/test_regression.cpp api/test_degenerate.cpp api/test_ovt.cpp)
 
 set(CVTMESH_TEST_LIBS "")
 cvtmesh_test(test_cli cli/test_cli.cpp)

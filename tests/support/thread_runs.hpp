@@ -9,7 +9,9 @@
 
 namespace cvtmesh::test {
 
-inline std::pair<Result, Result> run_on_one_and_two_threads(const Domain& domain, const Field& field, Options opt) {
+/// input: the Field of an Lp-CVT run or the ConvexFunction of an OVT run.
+template <class Input>
+std::pair<Result, Result> run_on_one_and_two_threads(const Domain& domain, const Input& field, Options opt) {
   opt.threads = 1;
   Result one = mesh(domain, field, opt);
   opt.threads = 2;

@@ -1,0 +1,111 @@
+// The OVT pipeline at its defaults on the box and the torus: converged,
+// valid meshes of power cells that follow the Hessian of f.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <iomanip>
+
+#include "cvtmesh/cvtmesh.hpp"
+#include "cvtmesh/engine/builtin_domains.hpp"
+#include "support/thread_runs.hpp"
+
+using namespace cvtmesh;
+
+namespace {
+
+// Each interior cell's value of the per-cell array `name`.
+std::vector<double> interior(const Result& r, const std::string& name) {
+  std::vector<char> boundary(r.mesh.cell_count(), 0);
+  for (int f = 0; f < r.mesh.face_count(); ++f)
+    if (r.mesh.neighbour[f] < 0) boundary[r.mesh.owner[f]] = 1;
+  std::vector<double> out;
+  for (const CellArray& a : r.cell_data)
+    if (a.name == name)
+      for (int c = 0; c < r.mesh.cell_count(); ++c)
+        if (!boundary[c]) out.push_back(a.value[c]);
+  return out;
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * (v.size() - 1))];
+}
+
+void check_converged_valid(const Result& r, const Domain& d, int seeds) {
+  CHECK(r.report.status == Termination::Converged);
+  CHECK(r.report.valid);
+  CHECK(r.report.energy_model == "ovt");
+  CHECK(r.report.cells == seeds);
+  CHECK(r.report.cells_volume == Approx(d.volume()).epsilon(1e-9));
+  const auto& h = r.report.history;
+  for (std::size_t k = 1; k < h.size(); ++k)
+    if (h[k].stage == Stage::Descent && h[k - 1].stage == Stage::Descent) CHECK(h[k].energy <= h[k - 1].energy * (1 + 1e-12));
+}
+
+}  // namespace
+
+TEST_CASE("OVT regression: g2 in the box and aspect:4 in the torus at the defaults, N = 500") {
+  Options opt;
+  opt.seeds = 500;
+  const Domain box = load_domain("box");
+  const Result b = mesh(box, make_convex_function("g2", box), opt);
+  check_converged_valid(b, box, 500);
+  const Domain torus = load_domain("torus");
+  const Result t = mesh(torus, make_convex_function("aspect:4", torus), opt);
+  check_converged_valid(t, torus, 500);
+  // Hess f = diag(32, 2, 2): cells four times longer across x than along it.
+  const double median_ratio = quantile(interior(t, "shape_ratio"), 0.5);
+  INFO("median interior shape ratio " << median_ratio);
+  CHECK(median_ratio == Approx(4).epsilon(0.1));
+}
+
+TEST_CASE("OVT: the same mesh for 1 and 2 threads") {
+  const Domain cube = make_cube_grid(4);
+  Options opt;
+  opt.seeds = 300;
+  const ConvexFunction f = make_convex_function("g2", cube);
+  const auto [one, two] = test::run_on_one_and_two_threads(cube, f, opt);
+  REQUIRE(one.seeds.size() == two.seeds.size());
+  for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
+  CHECK(one.mesh.face_points == two.mesh.face_points);
+  CHECK(one.report.energy == two.report.energy);
+}
+
+TEST_CASE("OVT: a constant sizing field evens out the cell volumes that the Hessian would vary (eq. 25)") {
+  // g2's det Hess f grows from 8 at the centre to 14^3 in the corners of
+  // [-1,1]^3: |V| ~ (det H)^(-1/5) varies by 3.5 between them (1.7 between
+  // the 10th and the 90th percentiles of the interior cells).
+  const Domain box = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 3000);
+  const ConvexFunction f = make_convex_function("g2", box);
+  Options opt;
+  opt.seeds = 1500;
+  auto spread = [&](const Result& r) {
+    const std::vector<double> v = interior(r, "volume");
+    return quantile(v, 0.9) / quantile(v, 0.1);
+  };
+  const Result free = mesh(box, f, opt);
+  opt.ovt.sizing = [](const Vec3&) { return 0.15; };
+  const Result sized = mesh(box, f, opt);
+  INFO("volume spread (90th / 10th percentile): " << spread(free) << " free, " << spread(sized) << " with the sizing");
+  CHECK(spread(free) > 1.5);
+  CHECK(spread(sized) < 1.4);
+  CHECK(sized.report.valid);
+}
+
+TEST_CASE("OVT: misuse of the API is rejected by name") {
+  const Domain box = load_domain("box");
+  const ConvexFunction f = make_convex_function("g1", box);
+  Options opt;
+  opt.seeds = 50;
+  opt.method = Method::Hierarchical;
+  CHECK_THROWS_WITH(mesh(box, f, opt), Catch::Contains("the ovt energy runs with the exact method"));
+  opt.method = Method::Exact;
+  opt.solver.p = 4;
+  CHECK_THROWS_WITH(mesh(box, f, opt), Catch::Contains("the ovt energy has no power p"));
+  opt.solver.p = 2;
+  opt.ovt.density = [](const Vec3&) { return 1.0; };
+  opt.ovt.sizing = [](const Vec3&) { return 0.1; };
+  CHECK_THROWS_WITH(mesh(box, f, opt), Catch::Contains("exclude each other"));
+  const ConvexFunction concave("concave", [](const Vec3& y) { return -y.squaredNorm(); });
+  opt.ovt = {};
+  CHECK_THROWS_WITH(mesh(box, concave, opt), Catch::Contains("'concave': the Hessian is not positive semi-definite"));
+}
