@@ -27,9 +27,15 @@ double shape_ratio(const Mat3& covariance) {
   return ev.minCoeff() > 0 ? std::sqrt(ev.maxCoeff() / ev.minCoeff()) : INFINITY;
 }
 
-// IV-D: the hierarchy over the bounding box, then one clip by the VOI.
-std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, const Options& options,
-                                     Report& report) {
+// The model with the density multiplied by a falloff's factor (the falloff
+// field of density_falloff, over the field it was made from).
+using WithFalloff = std::function<std::unique_ptr<EnergyModel>(const Field& falloff)>;
+
+// IV-D: the hierarchy over the bounding box, then one clip by the VOI. field:
+// the Lp field whose seed density shares the seeds between boxes (OVT's
+// size_field); model: the energy of the leaves, merges and polish.
+std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, const EnergyModel& model,
+                                     const WithFalloff& with_falloff, const Options& options, Report& report) {
   const Box box = domain.bounding_box();
   int total = options.seeds;
   if (options.hierarchical.preprocess == Preprocess::Seeds) {  // IV-D3 (b): fill the box outside the VOI too
@@ -61,17 +67,20 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
       p.hierarchy = &hp;
       return options.on_progress(p);
     };
-  const HierarchyResult hr = optimise_hierarchy(box, falloff, LpModel(falloff), total, h);
+  const std::unique_ptr<EnergyModel> falloff_model =
+      options.hierarchical.preprocess == Preprocess::Density ? with_falloff(falloff) : nullptr;
+  const HierarchyResult hr = optimise_hierarchy(box, falloff, falloff_model ? *falloff_model : model, total, h);
   const auto t0 = std::chrono::steady_clock::now();
   // The box held more seeds than asked for (pre-processing), and cells on the
   // VOI's boundary keep part of theirs: the N that keep the most are the mesh.
   std::vector<Vec3> kept = drop_low_volume_seeds(domain, box, hr.seeds, options.hierarchical.min_volume,
-                                                 report.removed_seeds, static_cast<std::size_t>(options.seeds));
+                                                 report.removed_seeds, static_cast<std::size_t>(options.seeds),
+                                                 model.power_sites(hr.seeds));
   const double post = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Where the clip cut cells or dropped seeds, the boundary cells are re-optimised in the VOI.
   const auto t1 = std::chrono::steady_clock::now();
   if (report.removed_seeds > 0 || domain.volume() < box.volume() * (1 - 1e-9)) {
-    const PolishReport polish = polish_boundary(domain, LpModel(field), kept, options.solver);
+    const PolishReport polish = polish_boundary(domain, model, kept, options.solver);
     report.polish_seeds = polish.moving_seeds;
     report.polish_iterations = polish.iterations;
     report.polish_evaluations = polish.evaluations;
@@ -154,10 +163,10 @@ Statistics Statistics::of(const std::vector<double>& v) {
 namespace {
 
 // The pipeline for one energy model: the seeds optimised by the method, the
-// mesh of the model's diagram, the report. `sampling` gives the first seeds'
-// density; `field` is the Lp field that the hierarchical method needs (null
-// for OVT, which runs the exact method only).
-Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field& sampling, const Field* field,
+// mesh of the model's diagram, the report. `sizes`: the Lp field whose
+// density the first seeds are drawn from and whose seed density the
+// hierarchy shares out (the field itself, or OVT's size_field).
+Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field& sizes, const WithFalloff& with_falloff,
                     const Options& options) {
   const ThreadLimit limit(options.threads);
   const auto start = std::chrono::steady_clock::now();
@@ -181,12 +190,12 @@ Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field&
   SolveResult solved;
   if (whole_voi) {
     std::vector<Vec3> seeds = options.initial_seeds.empty()
-                                  ? sample_seeds(domain, sampling, options.seeds, options.random_seed)
+                                  ? sample_seeds(domain, sizes, options.seeds, options.random_seed)
                                   : options.initial_seeds;
     solved = optimise(std::move(seeds), region, model, timed.solver);
     out.seeds = std::move(solved.seeds);
   } else {
-    out.seeds = hierarchical_seeds(domain, *field, timed, out.report);
+    out.seeds = hierarchical_seeds(domain, sizes, model, with_falloff, timed, out.report);
   }
   const std::unique_ptr<CellEnergy> final_energy = model.at(options.solver.p, Derivatives::Total, Moments::Second);
   const Evaluation ev = evaluate(region, *final_energy, out.seeds);
@@ -252,16 +261,17 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   const std::unique_ptr<EnergyModel> model = options.method == Method::LevyLiu
                                                  ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, domain))
                                                  : std::unique_ptr<EnergyModel>(new LpModel(field));
-  Result out = run_pipeline(domain, *model, field, &field, options);
+  const WithFalloff with_falloff = [](const Field& falloff) { return std::make_unique<LpModel>(falloff); };
+  Result out = run_pipeline(domain, *model, field, with_falloff, options);
   out.report.field = field.name();
   return out;
 }
 
 Result mesh(const Domain& domain, const ConvexFunction& f, const Options& options) {
   options.validate();
-  if (options.method != Method::Exact)
-    throw InputError(std::string("the ovt energy runs with the exact method (got --method ") +
-                     to_string(options.method) + ")");
+  if (options.method == Method::LevyLiu)
+    throw InputError("the levy-liu method is the baseline of the lp-cvt energy: the ovt energy runs with the exact "
+                     "and hierarchical methods");
   if (options.solver.p != 2)
     throw InputError("the ovt energy has no power p: p must be 2 (got " + std::to_string(options.solver.p) + ")");
   if (options.ovt.density && options.ovt.sizing)
@@ -272,7 +282,14 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
   const OvtModel model(f, rho);
   const Field sizes = model.size_field();
   validate_field(sizes, domain, 2);
-  Result out = run_pipeline(domain, model, sizes, nullptr, options);
+  // The falloff multiplies the size field's density, rho (det Hess f)^(1/3):
+  // the same factor on rho gives OVT the falloff's seed density.
+  const WithFalloff with_falloff = [&f, &sizes, rho](const Field& falloff) {
+    return std::make_unique<OvtModel>(f, [&falloff, &sizes, rho](const Vec3& y) {
+      return (rho ? rho(y) : 1.0) * falloff.density(y) / sizes.density(y);
+    });
+  };
+  Result out = run_pipeline(domain, model, sizes, with_falloff, options);
   out.report.field = f.name();
   return out;
 }

@@ -35,7 +35,7 @@ class OvtEnergy : public CellEnergy {
       : model_(model), derivatives_(derivatives), moments_(moments), rule_(grundmann_moeller(3, 5)) {}
 
   std::optional<PowerSites> power_sites(const std::vector<Vec3>& seeds) const override {
-    return ovt_sites(model_.function(), seeds);
+    return model_.power_sites(seeds);
   }
 
   CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,

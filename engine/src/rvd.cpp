@@ -13,17 +13,16 @@ RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds,
                                      std::optional<PowerSites> power, Cutting cutting)
-    : RestrictedDiagram(region, seeds, power ? regular_neighbours(*power) : delaunay_neighbours(seeds), cutting) {
-  if (power && power->point.size() != seeds.size()) throw std::logic_error("a power diagram needs one site per seed");
-  power_ = std::move(power);
-}
+    : RestrictedDiagram(region, seeds, power ? regular_neighbours(*power) : delaunay_neighbours(seeds), cutting,
+                        power) {}
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, const CellEnergy& energy)
     : RestrictedDiagram(region, seeds, energy.power_sites(seeds), energy.cutting()) {}
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours,
-                                     Cutting cutting)
-    : region_(region), seeds_(seeds), neighbours_(std::move(neighbours)), cutting_(cutting) {
+                                     Cutting cutting, std::optional<PowerSites> power)
+    : region_(region), seeds_(seeds), power_(std::move(power)), neighbours_(std::move(neighbours)), cutting_(cutting) {
+  if (power_ && power_->point.size() != seeds.size()) throw std::logic_error("a power diagram needs one site per seed");
   if (cutting_ == Cutting::Tetrahedra && region_.is_box())
     throw InputError("cells can be cut by VOI tetrahedra only in a tetrahedral VOI, not in a box region");
   if (region_.is_box()) {

@@ -87,9 +87,10 @@ class BoundaryEnergy {
 
 }  // namespace
 
-std::vector<int> boundary_seeds(const Domain& voi, const std::vector<Vec3>& seeds) {
+std::vector<int> boundary_seeds(const Domain& voi, const std::vector<Vec3>& seeds,
+                                const std::optional<PowerSites>& power) {
   const Region region = Region::voi(voi);
-  const RestrictedDiagram rvd(region, seeds);
+  const RestrictedDiagram rvd(region, seeds, power);
   std::vector<char> touches(seeds.size(), 0);
   parallel_for(seeds.size(), [&](std::size_t i) {
     thread_local std::vector<ConvexCell> pieces;
@@ -124,10 +125,10 @@ PolishReport polish_boundary(const Domain& voi, const EnergyModel& model, std::v
   PolishReport report;
   const Region region = Region::voi(voi);
   model.check(region);
-  const std::vector<int> moving = boundary_seeds(voi, seeds);
+  const std::unique_ptr<CellEnergy> energy = model.at(solver.p, Derivatives::Gradient);
+  const std::vector<int> moving = boundary_seeds(voi, seeds, energy->power_sites(seeds));
   report.moving_seeds = static_cast<int>(moving.size());
   if (moving.empty() || solver.max_iterations == 0) return report;
-  const std::unique_ptr<CellEnergy> energy = model.at(solver.p, Derivatives::Gradient);
   const Objective objective = boundary_objective(voi, *energy, seeds, moving);
   std::vector<Vec3> x;
   for (int i : moving) x.push_back(seeds[i]);

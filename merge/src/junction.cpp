@@ -27,10 +27,11 @@ std::pair<Vec3, double> circumsphere(const Vec3& a, const Vec3& b, const Vec3& c
 
 }  // namespace
 
-Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int axis, double cut) {
+Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int axis, double cut,
+                       const std::optional<PowerSites>& power) {
   const int n = static_cast<int>(seeds.size());
-  Triangulation dt = delaunay_triangulation(seeds);
-  const RestrictedDiagram rvd(Region::of_box(parent), seeds, std::move(dt.neighbours));
+  Triangulation dt = power ? regular_triangulation(*power) : delaunay_triangulation(seeds);
+  const RestrictedDiagram rvd(Region::of_box(parent), seeds, std::move(dt.neighbours), Cutting::Boundary, power);
   const Neighbours& nb = rvd.neighbours();
   // Candidates: seeds with a Delaunay neighbour across the plane, and theirs.
   std::vector<char> candidate(n, 0);

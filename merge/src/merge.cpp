@@ -22,7 +22,7 @@ namespace {
 // One round: the junction of the current seeds, then the constrained descent.
 bool reoptimise_round(const Box& parent, int axis, double cut, const CellEnergy& energy, std::vector<Vec3>& seeds,
                       const SolverOptions& solver, const MergeOptions& options, bool first, MergeReport& report) {
-  const Junction junction = find_junction(parent, seeds, axis, cut);
+  const Junction junction = find_junction(parent, seeds, axis, cut, energy.power_sites(seeds));
   if (first) {
     report.junction_seeds = static_cast<int>(junction.moving.size());
     report.ring_seeds = static_cast<int>(junction.ring1.size() + junction.ring2.size());

@@ -65,8 +65,9 @@ Field density_falloff(const Field& field, const Domain& voi, double length, doub
 }
 
 std::vector<Vec3> drop_low_volume_seeds(const Domain& voi, const Box& box, const std::vector<Vec3>& seeds,
-                                        double threshold, int& removed, std::size_t at_most) {
-  const RestrictedDiagram clipped(Region::voi(voi), seeds), whole(Region::of_box(box), seeds);
+                                        double threshold, int& removed, std::size_t at_most,
+                                        const std::optional<PowerSites>& power) {
+  const RestrictedDiagram clipped(Region::voi(voi), seeds, power), whole(Region::of_box(box), seeds, power);
   std::vector<double> fraction(seeds.size(), 0);  // of the cell's volume kept in the VOI; -1: dropped
   parallel_for(seeds.size(), [&](std::size_t i) {
     thread_local std::vector<ConvexCell> pieces;

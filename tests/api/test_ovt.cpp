@@ -58,6 +58,30 @@ TEST_CASE("OVT regression: g2 in the box and aspect:4 in the torus at the defaul
   CHECK(median_ratio == Approx(4).epsilon(0.1));
 }
 
+TEST_CASE("OVT by the hierarchical method: every leaf and merge converged, the energy of the exact method") {
+  const Domain torus = load_domain("torus");
+  const ConvexFunction f = make_convex_function("aspect:4", torus);
+  Options opt;
+  opt.seeds = 1200;
+  opt.hierarchical.leaf_seeds = 300;
+  const Result exact = mesh(torus, f, opt);
+  opt.method = Method::Hierarchical;
+  const Result h = mesh(torus, f, opt);
+  check_converged_valid(h, torus, 1200);
+  CHECK(h.report.leaves >= 4);
+  CHECK(h.report.merges == h.report.leaves - 1);
+  CHECK(h.report.energy == Approx(exact.report.energy).epsilon(0.02));
+  CHECK(h.report.shape_ratio.mean == Approx(exact.report.shape_ratio.mean).epsilon(0.05));
+  // N seeds in the bounding box, held near the VOI by the falloff: those left
+  // outside are dropped, as for the Lp-CVT energy (about 30% of them here).
+  opt.hierarchical.preprocess = Preprocess::Density;
+  const Result d = mesh(torus, f, opt);
+  CHECK(d.report.status == Termination::Converged);
+  CHECK(d.report.valid);
+  CHECK(d.report.cells > 600);
+  CHECK(d.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
+}
+
 TEST_CASE("OVT: the same mesh for 1 and 2 threads") {
   const Domain cube = make_cube_grid(4);
   Options opt;
@@ -96,8 +120,8 @@ TEST_CASE("OVT: misuse of the API is rejected by name") {
   const ConvexFunction f = make_convex_function("g1", box);
   Options opt;
   opt.seeds = 50;
-  opt.method = Method::Hierarchical;
-  CHECK_THROWS_WITH(mesh(box, f, opt), Catch::Contains("the ovt energy runs with the exact method"));
+  opt.method = Method::LevyLiu;
+  CHECK_THROWS_WITH(mesh(box, f, opt), Catch::Contains("the ovt energy runs with the exact and hierarchical methods"));
   opt.method = Method::Exact;
   opt.solver.p = 4;
   CHECK_THROWS_WITH(mesh(box, f, opt), Catch::Contains("the ovt energy has no power p"));

@@ -141,7 +141,7 @@ TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejec
   check_rejected("--function g1", "--function is the ovt energy's");
   check_rejected("--energy ovt --function g9", "unknown convex function 'g9'");
   check_rejected("--energy ovt --function g1 --p 4", "the ovt energy has no power p");
-  check_rejected("--energy ovt --function g1 --method hierarchical", "the ovt energy runs with the exact method");
+  check_rejected("--energy ovt --function g1 --method levy-liu", "the ovt energy runs with the exact and hierarchical");
   check_rejected("--energy ovt --function g1 --field radial", "--field is the lp-cvt energy's");
   check_rejected("--energy ovt --function g1 --sizing -1", "--sizing must be a positive length");
   check_rejected("--sizing 0.1", "--sizing is the ovt energy's");

@@ -166,7 +166,7 @@ struct Result {
 Result mesh(const Domain& domain, const Field& field, const Options& options);
 /// The same with the OVT energy of the convex function f (Budninskiy et
 /// al. 2016): power cells that follow Hess f, modulated by options.ovt. The
-/// exact method only; p must be 2 (E_OVT has no power). Throws InputError
+/// exact and hierarchical methods; p must be 2 (E_OVT has no power). Throws InputError
 /// where f is not convex on the domain.
 Result mesh(const Domain& domain, const ConvexFunction& f, const Options& options);
 

@@ -93,6 +93,12 @@ class EnergyModel {
     (void)region;
     return std::nullopt;
   }
+  /// The weighted sites of the model's power diagram at these seeds (as its
+  /// energies' CellEnergy::power_sites); nullopt: the seeds' Voronoi diagram.
+  virtual std::optional<PowerSites> power_sites(const std::vector<Vec3>& seeds) const {
+    (void)seeds;
+    return std::nullopt;
+  }
   /// Throws InputError when this energy cannot be integrated over `region`.
   virtual void check(const Region& region) const { (void)region; }
 

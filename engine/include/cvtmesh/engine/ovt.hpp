@@ -43,6 +43,8 @@ class OvtModel : public EnergyModel {
   std::string name() const override { return "ovt"; }
   /// The same energy: OVT's Lloyd moves sites to the rho-weighted barycentres.
   std::unique_ptr<CellEnergy> lloyd() const override;
+  /// eq. (13) at the seeds.
+  std::optional<PowerSites> power_sites(const std::vector<Vec3>& seeds) const override { return ovt_sites(f_, seeds); }
 
   const ConvexFunction& function() const { return f_; }
   /// rho(y), 1 where no modulation was given.

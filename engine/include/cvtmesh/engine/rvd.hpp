@@ -30,9 +30,10 @@ class RestrictedDiagram {
   /// seeds: N points (kept by reference: they must outlive the diagram).
   /// Cutting::Tetrahedra needs a VOI region (InputError otherwise).
   RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Cutting cutting = Cutting::Boundary);
-  /// With the seeds' Delaunay neighbours already computed.
+  /// With the diagram's neighbours already computed: the seeds' Delaunay
+  /// neighbours, or the regular neighbours of `power`.
   RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours,
-                    Cutting cutting = Cutting::Boundary);
+                    Cutting cutting = Cutting::Boundary, std::optional<PowerSites> power = std::nullopt);
   /// The power diagram of `power` (one site per seed) if given, else the seeds' Voronoi diagram.
   RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, std::optional<PowerSites> power,
                     Cutting cutting = Cutting::Boundary);

@@ -8,6 +8,7 @@
 // seeds' and their neighbours'), by the solver's descent and stopping tests.
 // Like a merge (eq. 9) with the VOI's boundary as the junction.
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "cvtmesh/engine/cell_energy.hpp"
@@ -25,7 +26,8 @@ struct PolishReport {
 };
 
 /// The seeds whose restricted cells in the VOI touch its boundary, and their Delaunay neighbours.
-std::vector<int> boundary_seeds(const Domain& voi, const std::vector<Vec3>& seeds);
+std::vector<int> boundary_seeds(const Domain& voi, const std::vector<Vec3>& seeds,
+                                const std::optional<PowerSites>& power = std::nullopt);
 
 /// The polish's objective of the positions of `moving`: the energy of their
 /// cells and their neighbours', on the diagram of all seeds in the VOI (the

@@ -2,9 +2,10 @@
 // cutting plane, their 1- and 2-neighbourhoods V1 and V2 in the Voronoi
 // diagram of the concatenated seeds, and the constraint balls B_i.
 #pragma once
+#include <optional>
 #include <vector>
 
-#include "cvtmesh/engine/geometry.hpp"
+#include "cvtmesh/engine/delaunay.hpp"
 
 namespace cvtmesh {
 
@@ -19,6 +20,11 @@ struct Junction {
 /// y[axis] = cut inside `parent`. B_i is the largest ball around seed i that
 /// meets no circumsphere of a Delaunay tetrahedron without a vertex in V-bar
 /// (those near V1 and V2 are the ones that can be nearest).
-Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int axis, double cut);
+/// With power sites (OVT), rings are those of the power diagram and the
+/// tetrahedra those of the regular triangulation carried over to the seeds
+/// (the paper's combinatorially regular triangulation T, embedded): the
+/// circumspheres of T stand in for the Delaunay ones as the seeds' room.
+Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int axis, double cut,
+                       const std::optional<PowerSites>& power = std::nullopt);
 
 }  // namespace cvtmesh

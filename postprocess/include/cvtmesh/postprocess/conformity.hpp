@@ -5,8 +5,10 @@
 // cells are empty or small are dropped; the caller rebuilds the restricted
 // diagram of the rest, which fills the gaps they leave.
 #pragma once
+#include <optional>
 #include <vector>
 
+#include "cvtmesh/engine/delaunay.hpp"
 #include "cvtmesh/engine/domain.hpp"
 #include "cvtmesh/engine/field.hpp"
 
@@ -23,9 +25,11 @@ Field density_falloff(const Field& field, const Domain& voi, double length, doub
 /// the VOI keeps at least `threshold` of the volume its cell has in the box
 /// (a relative test: cells are small where rho is large), and of those at most
 /// `at_most`, the ones that keep the largest fractions (ties by index), in
-/// their order. removed: how many were dropped.
+/// their order. removed: how many were dropped. Cells of the seeds' Voronoi
+/// diagram, or of the power diagram of `power` (one site per seed).
 std::vector<Vec3> drop_low_volume_seeds(const Domain& voi, const Box& box, const std::vector<Vec3>& seeds,
                                         double threshold, int& removed,
-                                        std::size_t at_most = static_cast<std::size_t>(-1));
+                                        std::size_t at_most = static_cast<std::size_t>(-1),
+                                        const std::optional<PowerSites>& power = std::nullopt);
 
 }  // namespace cvtmesh
