@@ -65,7 +65,7 @@ struct RunArgs {
   std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs", energy = "lp-cvt",
               function;
   double sizing = 0;
-  std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches;
+  std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches, dual_out;
   int seeds = 1000, p = 2, threads = 0, max_iter = SolverOptions{}.max_iterations,
       lloyd_iter = SolverOptions{}.lloyd_iterations;
   std::uint64_t seed = 1;
@@ -132,6 +132,8 @@ int run(RunArgs a, const CLI::App& cmd) {
   check_writable(a.report, "--report");
   check_writable(a.seeds_out, "--seeds-out");
   check_writable(a.openfoam, "--openfoam");
+  check_writable(a.dual_out, "--dual-out");
+  if (!a.dual_out.empty() && a.energy != "ovt") throw InputError("--dual-out is the ovt energy's: give --energy ovt");
   const bool ovt = ovt_energy(a.energy, a.function);
   if (ovt && cmd.count("--field")) throw InputError("--field is the lp-cvt energy's: the ovt energy follows --function");
   if (!ovt && cmd.count("--sizing")) throw InputError("--sizing is the ovt energy's: give --energy ovt");
@@ -194,6 +196,9 @@ int run(RunArgs a, const CLI::App& cmd) {
   if (!a.openfoam.empty()) write_openfoam(a.openfoam, res.mesh, a.openfoam_binary);
   if (!a.report.empty()) write_text(a.report, report_json(res.report));
   if (!a.seeds_out.empty()) write_points(a.seeds_out, res.seeds);
+  if (!a.dual_out.empty() && res.report.valid)
+    write_tetrahedra_vtu(a.dual_out, res.seeds, res.dual_tetrahedra, {},
+                         a.ascii ? VtuEncoding::Ascii : VtuEncoding::Binary);
   const Report& r = res.report;
   std::printf("%s: %d cells, energy %.17g, volume %.17g of %.17g, %s, %s, %.2f s\n", to_string(r.method), r.cells,
               r.energy, r.cells_volume, r.domain_volume, r.valid ? "valid" : "INVALID", to_string(r.status),
@@ -311,6 +316,9 @@ int main(int argc, char** argv) {
                       "ovt: the convex function, g1 (4x^2+y^2+z^2) | g2 (x^4+y^4+z^4+(x-3)^2+(y-3)^2+(z-3)^2) | "
                       "g3 (x^2+y^2+z^4) | aspect:A (A^2x^2+y^2+z^2)");
   run_cmd->add_option("--sizing", ra.sizing, "ovt: cells of about this edge length everywhere (eq. 25)");
+  run_cmd->add_option("--dual-out", ra.dual_out,
+                      "ovt: the dual triangulation of the seeds (the regular triangulation's connectivity) as a "
+                      "tetrahedral VTU");
   run_cmd->add_option("--seeds", ra.seeds, "number of seeds N")->capture_default_str();
   run_cmd->add_option("--p", ra.p, "the power p of the Lp energy, even >= 2")->capture_default_str();
   run_cmd->add_option("--method", ra.method, "exact | hierarchical | levy-liu (the exact method on the baseline energy of Levy and Liu, M constant per VOI tetrahedron)")->capture_default_str();

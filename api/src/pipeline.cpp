@@ -291,6 +291,7 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
   };
   Result out = run_pipeline(domain, model, sizes, with_falloff, options);
   out.report.field = f.name();
+  out.dual_tetrahedra = ovt_dual_triangulation(f, out.seeds, Region::voi(domain));
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "cvtmesh/engine/ovt.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 
 #include "cvtmesh/engine/cubature.hpp"
@@ -112,6 +113,29 @@ Field OvtModel::size_field() const {
   });
   field.set_length_scale(f.length_scale());
   return field;
+}
+
+std::vector<std::array<int, 4>> ovt_dual_triangulation(const ConvexFunction& f, const std::vector<Vec3>& seeds,
+                                                       const Region& region) {
+  const PowerSites sites = ovt_sites(f, seeds);
+  const std::vector<std::array<int, 4>> all = regular_triangulation(sites).tetrahedra;
+  std::vector<char> keep(all.size(), 0);
+  parallel_for(all.size(), [&](std::size_t t) {
+    const auto& v = all[t];
+    Mat3 A;
+    Vec3 b;
+    for (int k = 0; k < 3; ++k) {
+      const Plane pl = power_bisector(sites, v[0], v[k + 1]);
+      A.row(k) = pl.n.transpose();
+      b[k] = pl.d;
+    }
+    const Vec3 y = A.partialPivLu().solve(b);  // the dual vertex: equal power to the four sites
+    keep[t] = y.allFinite() && (region.is_box() ? region.box.contains(y) : region.domain->locate(y) >= 0);
+  });
+  std::vector<std::array<int, 4>> kept;
+  for (std::size_t t = 0; t < all.size(); ++t)
+    if (keep[t]) kept.push_back(all[t]);
+  return kept;
 }
 
 Field::Scalar ovt_sizing_density(const ConvexFunction& f, Field::Scalar h) {

@@ -97,14 +97,16 @@ class AppendedData {
   std::string blob_;
 };
 
-void write_ascii(std::ofstream& out, const PolyMesh& mesh, const Arrays& a, const std::vector<CellArray>& cell_data) {
+// The grid's points and cells; polyhedra also have faces and faceoffsets.
+void write_ascii(std::ofstream& out, const std::vector<Vec3>& points, const Arrays& a,
+                 const std::vector<CellArray>& cell_data) {
   out.precision(17);
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << mesh.points.size() << "\" NumberOfCells=\""
-      << mesh.cell_count() << "\">\n";
+      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
+      << a.types.size() << "\">\n";
   out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec3& p : mesh.points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  for (const Vec3& p : points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   out << "</DataArray>\n</Points>\n<Cells>\n";
   auto array = [&](const char* name, const std::vector<std::int64_t>& v) {
     out << "<DataArray type=\"Int64\" Name=\"" << name << "\" format=\"ascii\">\n";
@@ -114,10 +116,12 @@ void write_ascii(std::ofstream& out, const PolyMesh& mesh, const Arrays& a, cons
   array("connectivity", a.connectivity);
   array("offsets", a.offsets);
   out << "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (int c = 0; c < mesh.cell_count(); ++c) out << "42" << ((c + 1) % 32 ? ' ' : '\n');
+  for (std::size_t c = 0; c < a.types.size(); ++c) out << int(a.types[c]) << ((c + 1) % 32 ? ' ' : '\n');
   out << "\n</DataArray>\n";
-  array("faces", a.faces);
-  array("faceoffsets", a.face_offsets);
+  if (!a.face_offsets.empty()) {
+    array("faces", a.faces);
+    array("faceoffsets", a.face_offsets);
+  }
   out << "</Cells>\n<CellData>\n";
   for (const CellArray& c : cell_data) {
     out << "<DataArray type=\"Float64\" Name=\"" << c.name << "\" format=\"ascii\">\n";
@@ -127,8 +131,8 @@ void write_ascii(std::ofstream& out, const PolyMesh& mesh, const Arrays& a, cons
   out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
-void write_appended(std::ofstream& out, const PolyMesh& mesh, const Arrays& a, const std::vector<CellArray>& cell_data,
-                    bool compress) {
+void write_appended(std::ofstream& out, const std::vector<Vec3>& points, const Arrays& a,
+                    const std::vector<CellArray>& cell_data, bool compress) {
   AppendedData data(compress);
   auto array = [&](const char* type, const std::string& name, int components, const void* values, std::size_t bytes) {
     out << "<DataArray type=\"" << type << "\"";
@@ -141,16 +145,18 @@ void write_appended(std::ofstream& out, const PolyMesh& mesh, const Arrays& a, c
   };
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
       << " header_type=\"UInt64\"" << (compress ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << mesh.points.size() << "\" NumberOfCells=\""
-      << mesh.cell_count() << "\">\n<Points>\n";
+      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
+      << a.types.size() << "\">\n<Points>\n";
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "points are stored as packed triples");
-  array("Float64", "", 3, mesh.points.data(), sizeof(Vec3) * mesh.points.size());
+  array("Float64", "", 3, points.data(), sizeof(Vec3) * points.size());
   out << "</Points>\n<Cells>\n";
   int64("connectivity", a.connectivity);
   int64("offsets", a.offsets);
   array("UInt8", "types", 1, a.types.data(), a.types.size());
-  int64("faces", a.faces);
-  int64("faceoffsets", a.face_offsets);
+  if (!a.face_offsets.empty()) {
+    int64("faces", a.faces);
+    int64("faceoffsets", a.face_offsets);
+  }
   out << "</Cells>\n<CellData>\n";
   for (const CellArray& c : cell_data) array("Float64", c.name, 1, c.value.data(), 8 * c.value.size());
   out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
@@ -158,18 +164,34 @@ void write_appended(std::ofstream& out, const PolyMesh& mesh, const Arrays& a, c
   out << "\n</AppendedData>\n</VTKFile>\n";
 }
 
+void write_grid(const std::string& path, const std::vector<Vec3>& points, const Arrays& arrays,
+                const std::vector<CellArray>& cell_data, VtuEncoding encoding) {
+  for (const CellArray& a : cell_data)
+    if (a.value.size() != arrays.types.size())
+      throw std::invalid_argument("cell array '" + a.name + "' does not have one value per cell");
+  AtomicFile file(path);
+  if (encoding == VtuEncoding::Ascii) write_ascii(file.stream(), points, arrays, cell_data);
+  else write_appended(file.stream(), points, arrays, cell_data, vtu_compression_available());
+  file.commit();
+}
+
 }  // namespace
 
 void write_vtu(const std::string& path, const PolyMesh& mesh, const std::vector<CellArray>& cell_data,
                VtuEncoding encoding) {
-  for (const CellArray& a : cell_data)
-    if (static_cast<int>(a.value.size()) != mesh.cell_count())
-      throw std::invalid_argument("cell array '" + a.name + "' does not have one value per cell");
-  AtomicFile file(path);
-  const Arrays arrays = arrays_of(mesh);
-  if (encoding == VtuEncoding::Ascii) write_ascii(file.stream(), mesh, arrays, cell_data);
-  else write_appended(file.stream(), mesh, arrays, cell_data, vtu_compression_available());
-  file.commit();
+  write_grid(path, mesh.points, arrays_of(mesh), cell_data, encoding);
+}
+
+void write_tetrahedra_vtu(const std::string& path, const std::vector<Vec3>& points,
+                          const std::vector<std::array<int, 4>>& tetrahedra, const std::vector<CellArray>& cell_data,
+                          VtuEncoding encoding) {
+  Arrays a;
+  for (const auto& t : tetrahedra) {
+    for (int v : t) a.connectivity.push_back(v);
+    a.offsets.push_back(static_cast<std::int64_t>(a.connectivity.size()));
+  }
+  a.types.assign(tetrahedra.size(), 10);  // VTK_TETRA
+  write_grid(path, points, a, cell_data, encoding);
 }
 
 bool vtu_compression_available() {

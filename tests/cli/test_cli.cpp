@@ -125,9 +125,9 @@ TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejec
   CHECK(std::count(g.begin(), g.end(), '\n') == 4);
   CHECK(run("energy --energy ovt --function g1 --seeds-in " + seeds).out == e.out);
 
-  const std::string mesh = scratch("ovt.vtu"), report = scratch("ovt.json");
+  const std::string mesh = scratch("ovt.vtu"), report = scratch("ovt.json"), dual = scratch("ovt_dual.vtu");
   const Outcome o = run("run --quiet --energy ovt --function aspect:4 --domain torus --seeds 300 --out " + mesh +
-                        " --report " + report);
+                        " --report " + report + " --dual-out " + dual);
   REQUIRE(o.code == 0);
   CHECK(o.out.find("exact: 300 cells") != std::string::npos);
   const std::string json = slurp(report);
@@ -136,8 +136,13 @@ TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejec
   CHECK(json.find("\"status\": \"converged\"") != std::string::npos);
   CHECK(json.find("\"valid\": true") != std::string::npos);
   CHECK(run("check " + mesh).code == 0);
+  // The dual triangulation reads back as a tetrahedral VOI (oriented, conforming).
+  const Outcome back = run("energy --domain " + dual + " --seeds-in " + seeds);
+  INFO(back.err);
+  CHECK(back.code == 0);
 
   check_rejected("--energy ovt", "--energy ovt needs --function");
+  check_rejected("--dual-out " + scratch("d.vtu"), "--dual-out is the ovt energy's");
   check_rejected("--function g1", "--function is the ovt energy's");
   check_rejected("--energy ovt --function g9", "unknown convex function 'g9'");
   check_rejected("--energy ovt --function g1 --p 4", "the ovt energy has no power p");
@@ -191,7 +196,7 @@ TEST_CASE("--help documents every option") {
   CHECK(o.code == 0);
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
                           "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "--boundary-skewness",
-                          "--feature-angle", "--no-quality", "--energy", "--function", "--sizing", "test5-constant", "BD"})
+                          "--feature-angle", "--no-quality", "--energy", "--function", "--sizing", "--dual-out", "test5-constant", "BD"})
     CHECK(o.out.find(opt) != std::string::npos);
 }
 

@@ -171,3 +171,24 @@ TEST_CASE("OVT: inputs that are not a convex function are rejected by name") {
   CHECK_NOTHROW(check_convexity(make_convex_function("g3", voi), voi));  // semi-definite on z = 0
   CHECK_THROWS_AS(OvtModel(make_convex_function("g1", voi)).at(4, Derivatives::Total), InputError);
 }
+
+TEST_CASE("OVT: the dual triangulation T carried over to the optimised sites is embedded (no inverted tetrahedra)") {
+  std::vector<std::pair<Domain, std::vector<const char*>>> cases;
+  cases.emplace_back(make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 200),
+                     std::vector<const char*>{"g1", "g2", "g3", "aspect:10"});
+  cases.emplace_back(make_sphere(), std::vector<const char*>{"aspect:4"});
+  for (const auto& [voi, functions] : cases)
+    for (const char* spec : functions) {
+      const ConvexFunction f = make_convex_function(spec, voi);
+      const OvtModel model(f);
+      const Region region = Region::voi(voi);
+      const std::vector<Vec3> seeds = optimise(sample_seeds(voi, model.size_field(), 400, 2), region, model, {}).seeds;
+      const auto tets = ovt_dual_triangulation(f, seeds, region);
+      INFO(voi.source() << " " << spec << ": " << tets.size() << " tetrahedra");
+      CHECK(tets.size() > 3 * seeds.size());
+      int inverted = 0;
+      for (const auto& t : tets)
+        if (!(tet_volume(seeds[t[0]], seeds[t[1]], seeds[t[2]], seeds[t[3]]) > 0)) ++inverted;
+      CHECK(inverted == 0);
+    }
+}

@@ -160,6 +160,8 @@ struct Result {
   /// seed_id, region, volume, energy, shape_ratio, grad_norm, then the quality measures
   std::vector<CellArray> cell_data;
   Report report;
+  /// OVT: the dual triangulation T of the seeds (ovt_dual_triangulation), for write_tetrahedra_vtu.
+  std::vector<std::array<int, 4>> dual_tetrahedra;
 };
 
 /// Runs the whole pipeline. Throws InputError for invalid options or fields.

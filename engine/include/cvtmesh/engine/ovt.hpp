@@ -23,6 +23,7 @@
 // up to 5 (every built-in function), so that the gradient is exactly that of
 // the energy computed.
 #pragma once
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@
 #include "cvtmesh/engine/cell_energy.hpp"
 #include "cvtmesh/engine/convex_function.hpp"
 #include "cvtmesh/engine/field.hpp"
+#include "cvtmesh/engine/region.hpp"
 
 namespace cvtmesh {
 
@@ -63,6 +65,14 @@ class OvtModel : public EnergyModel {
   const ConvexFunction& f_;
   Field::Scalar rho_;
 };
+
+/// The combinatorially regular triangulation T (Fig. 3): the regular
+/// triangulation of the sites (p_i, w_i) with its connectivity carried over to
+/// the seeds x_i, cleaned at the boundary: a tetrahedron is kept when its dual
+/// vertex, where its four cells meet, lies in the region. Oriented as in the
+/// regular triangulation; the paper proves T embedded (no tetrahedron inverted).
+std::vector<std::array<int, 4>> ovt_dual_triangulation(const ConvexFunction& f, const std::vector<Vec3>& seeds,
+                                                       const Region& region);
 
 /// rho of eq. (25), (det Hess f)^(-1/3) h^(-5), under which OVT's cells have
 /// the sizes of the sizing field h (|V| ~ h^3).
