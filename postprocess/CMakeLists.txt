@@ -8,6 +8,7 @@ cvtmesh_module_library(cvtmesh_postprocess postprocess
   src/cell_geometry.cpp
   src/clean_mesh.cpp
   src/quality.cpp
+  src/ovt_quality.cpp
   src/polymesh_io.cpp
   src/openfoam_writer.cpp)
 target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine PRIVATE CGAL::CGAL)

@@ -1,4 +1,5 @@
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -292,6 +293,14 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
   Result out = run_pipeline(domain, model, sizes, with_falloff, options);
   out.report.field = f.name();
   out.dual_tetrahedra = ovt_dual_triangulation(f, out.seeds, Region::voi(domain));
+  if (options.quality_report) {
+    const auto volume = std::find_if(out.cell_data.begin(), out.cell_data.end(),
+                                     [](const CellArray& a) { return a.name == "volume"; });
+    OvtQuality q = assess_ovt_quality(out.mesh, out.seeds, volume->value, f, domain, rho);
+    for (CellArray& a : q.cell_data) out.cell_data.push_back(std::move(a));
+    q.cell_data.clear();
+    out.report.ovt_quality = std::move(q);
+  }
   return out;
 }
 

@@ -32,6 +32,19 @@ std::string report_json(const Report& r) {
   for (const StageSummary& s : r.stages)
     j["stages"].push_back({{"stage", to_string(s.stage)}, {"p", s.p}, {"status", to_string(s.status)},
                            {"criterion", to_string(s.criterion)}, {"iterations", s.iterations}});
+  if (r.ovt_quality) {
+    const OvtQuality& q = *r.ovt_quality;
+    nlohmann::json o = {{"hessian_variation_within_gamma", q.hessian_variation_within},
+                        {"metric_shape_ratio_within_beta0", q.shape_within},
+                        {"modified_volume_spread", q.volume_spread},
+                        {"gamma", OvtQuality::gamma},
+                        {"beta0", OvtQuality::beta0},
+                        {"beta1", OvtQuality::beta1}};
+    for (const Histogram& h : q.histograms)
+      o["histograms"][h.name] = {{"mean", h.mean}, {"min", h.min}, {"max", h.max}, {"edges", h.edges},
+                                 {"counts", h.counts}};
+    j["ovt_quality"] = o;
+  }
   j["grad_norm"] = stats(r.grad_norm);
   j["shape_ratio"] = stats(r.shape_ratio);
   if (r.method == Method::Hierarchical) {

@@ -58,6 +58,37 @@ TEST_CASE("OVT regression: g2 in the box and aspect:4 in the torus at the defaul
   CHECK(median_ratio == Approx(4).epsilon(0.1));
 }
 
+TEST_CASE("OVT: the sampling conditions are measured per cell and histogrammed (section 3.3)") {
+  const Domain box = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 3000);
+  Options opt;
+  opt.seeds = 800;
+  const Result r = mesh(box, make_convex_function("g2", box), opt);
+  REQUIRE(r.report.ovt_quality);
+  const OvtQuality& q = *r.report.ovt_quality;
+  REQUIRE(q.histograms.size() == 3);
+  for (const Histogram& h : q.histograms) {
+    int total = 0;
+    for (int c : h.counts) total += c;
+    CHECK(total == r.report.cells);
+    CHECK(h.min <= h.mean);
+    CHECK(h.mean <= h.max);
+  }
+  for (const char* name : {"hessian_variation", "metric_shape_ratio", "modified_volume"})
+    CHECK(std::any_of(r.cell_data.begin(), r.cell_data.end(), [&](const CellArray& a) {
+      return a.name == name && static_cast<int>(a.value.size()) == r.report.cells;
+    }));
+  // Optimised cells are round in the Hessian metric and of equal modified volume (conditions 3 and 4).
+  CHECK(q.shape_within > 0.8);
+  CHECK(q.volume_spread < OvtQuality::beta1);
+  CHECK(q.histograms[2].mean == Approx(1));
+  // A quadratic f has one Hessian: no variation in any cell.
+  const Result g1 = mesh(box, make_convex_function("g1", box), opt);
+  CHECK(g1.report.ovt_quality->histograms[0].max == 0);
+  CHECK(g1.report.ovt_quality->hessian_variation_within == 1);
+  opt.quality_report = false;
+  CHECK_FALSE(mesh(box, make_convex_function("g1", box), opt).report.ovt_quality);
+}
+
 TEST_CASE("OVT by the hierarchical method: every leaf and merge converged, the energy of the exact method") {
   const Domain torus = load_domain("torus");
   const ConvexFunction f = make_convex_function("aspect:4", torus);

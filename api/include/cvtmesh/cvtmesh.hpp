@@ -14,6 +14,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/clean_mesh.hpp"
+#include "cvtmesh/postprocess/ovt_quality.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
 #include "cvtmesh/postprocess/quality.hpp"
 #include "cvtmesh/postprocess/vtu_writer.hpp"
@@ -143,6 +145,9 @@ struct Report {
   Statistics grad_norm, shape_ratio;
   std::vector<IterationRecord> history;
   std::vector<QualityStat> quality;  ///< finite-volume quality (see quality.hpp)
+  /// OVT with the quality report: its sampling conditions (ovt_quality.hpp),
+  /// without the per-cell arrays (those are in Result::cell_data).
+  std::optional<OvtQuality> ovt_quality;
   CleanReport cleaning;
   // Hierarchical method only:
   int leaves = 0, merges = 0, junction_seeds = 0, removed_seeds = 0, bounding_box_seeds = 0;
