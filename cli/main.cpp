@@ -65,6 +65,7 @@ struct RunArgs {
   std::string case_name, domain = "box", field = "iso", method = "exact", descent = "lbfgs", energy = "lp-cvt",
               function;
   double sizing = 0;
+  int refine_to = 0;
   std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches, dual_out;
   int seeds = 1000, p = 2, threads = 0, max_iter = SolverOptions{}.max_iterations,
       lloyd_iter = SolverOptions{}.lloyd_iterations;
@@ -145,6 +146,8 @@ int run(RunArgs a, const CLI::App& cmd) {
       ovt ? std::optional<ConvexFunction>(make_convex_function(a.function, domain)) : std::nullopt;
   Options opt;
   if (a.sizing > 0) opt.ovt.sizing = [h = a.sizing](const Vec3&) { return h; };
+  if (!ovt && cmd.count("--refine-to")) throw InputError("--refine-to is the ovt energy's: give --energy ovt");
+  opt.ovt.max_seeds = a.refine_to;
   opt.method = parse_method(a.method);
   opt.seeds = a.seeds;
   opt.threads = a.threads;
@@ -316,6 +319,9 @@ int main(int argc, char** argv) {
                       "ovt: the convex function, g1 (4x^2+y^2+z^2) | g2 (x^4+y^4+z^4+(x-3)^2+(y-3)^2+(z-3)^2) | "
                       "g3 (x^2+y^2+z^4) | aspect:A (A^2x^2+y^2+z^2)");
   run_cmd->add_option("--sizing", ra.sizing, "ovt: cells of about this edge length everywhere (eq. 25)");
+  run_cmd->add_option("--refine-to", ra.refine_to,
+                      "ovt: Algorithm 1, insert sites beside the cells that break a sampling condition, between "
+                      "rounds of 10 Lloyd iterations, up to this many seeds (starting from --seeds)");
   run_cmd->add_option("--dual-out", ra.dual_out,
                       "ovt: the dual triangulation of the seeds (the regular triangulation's connectivity) as a "
                       "tetrahedral VTU");

@@ -17,6 +17,7 @@
 #include "cvtmesh/postprocess/conformity.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
 #include "memory_budget.hpp"
+#include "ovt_refinement.hpp"
 
 namespace cvtmesh {
 
@@ -135,6 +136,8 @@ void Options::validate() const {
   if (seeds < 1) throw InputError("the number of seeds must be at least 1 (got " + std::to_string(seeds) + ")");
   if (seeds > 50000000) throw InputError("the number of seeds " + std::to_string(seeds) + " exceeds 50,000,000");
   if (threads < 0) throw InputError("threads must be >= 0");
+  if (ovt.max_seeds < 0 || ovt.max_seeds > 50000000)
+    throw InputError("ovt refinement: the largest number of seeds must be in 0..50,000,000");
   if (!(time_limit >= 0) || !std::isfinite(time_limit)) throw InputError("the time limit must be >= 0 seconds");
   for (const Vec3& s : initial_seeds)
     if (!s.allFinite()) throw InputError("initial seeds must be finite");
@@ -277,7 +280,9 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
     throw InputError("the ovt energy has no power p: p must be 2 (got " + std::to_string(options.solver.p) + ")");
   if (options.ovt.density && options.ovt.sizing)
     throw InputError("ovt: a density modulation and a sizing field exclude each other (eq. 25 sets the density)");
-  check_memory(domain, options);
+  Options largest = options;  // refinement may grow the seeds to max_seeds
+  largest.seeds = std::max(options.seeds, options.ovt.max_seeds);
+  check_memory(domain, largest);
   check_convexity(f, domain);
   const Field::Scalar rho = options.ovt.sizing ? ovt_sizing_density(f, options.ovt.sizing) : options.ovt.density;
   const OvtModel model(f, rho);
@@ -290,8 +295,24 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
       return (rho ? rho(y) : 1.0) * falloff.density(y) / sizes.density(y);
     });
   };
-  Result out = run_pipeline(domain, model, sizes, with_falloff, options);
+  Options refined = options;
+  RefinementReport refinement;
+  if (options.ovt.max_seeds > 0) {
+    if (options.method != Method::Exact) throw InputError("ovt refinement (Algorithm 1) runs with the exact method");
+    if (options.ovt.max_seeds < options.seeds)
+      throw InputError("ovt refinement: the largest number of seeds (" + std::to_string(options.ovt.max_seeds) +
+                       ") is below the number to start from (" + std::to_string(options.seeds) + ")");
+    const ThreadLimit limit(options.threads);
+    if (refined.initial_seeds.empty())
+      refined.initial_seeds = sample_seeds(domain, sizes, options.seeds, options.random_seed);
+    refinement = refine_ovt(refined.initial_seeds, domain, model, rho, options.ovt.max_seeds);
+    refined.seeds = static_cast<int>(refined.initial_seeds.size());
+  }
+  Result out = run_pipeline(domain, model, sizes, with_falloff, refined);
   out.report.field = f.name();
+  out.report.refinement_rounds = refinement.rounds;
+  out.report.refinement_inserted = refinement.inserted;
+  out.report.refinement_conditions_hold = refinement.conditions_hold;
   out.dual_tetrahedra = ovt_dual_triangulation(f, out.seeds, Region::voi(domain));
   if (options.quality_report) {
     const auto volume = std::find_if(out.cell_data.begin(), out.cell_data.end(),

@@ -45,6 +45,10 @@ std::string report_json(const Report& r) {
                                  {"counts", h.counts}};
     j["ovt_quality"] = o;
   }
+  if (r.refinement_rounds > 0) {
+    j["refinement"] = {{"rounds", r.refinement_rounds}, {"inserted_seeds", r.refinement_inserted},
+                       {"conditions_hold", r.refinement_conditions_hold}};
+  }
   j["grad_norm"] = stats(r.grad_norm);
   j["shape_ratio"] = stats(r.shape_ratio);
   if (r.method == Method::Hierarchical) {

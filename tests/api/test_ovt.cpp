@@ -89,6 +89,29 @@ TEST_CASE("OVT: the sampling conditions are measured per cell and histogrammed (
   CHECK_FALSE(mesh(box, make_convex_function("g1", box), opt).report.ovt_quality);
 }
 
+TEST_CASE("OVT refinement (Algorithm 1) inserts sites beside the cells that break a condition, up to the budget") {
+  const Domain box = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 3000);
+  const ConvexFunction g2 = make_convex_function("g2", box);
+  Options opt;
+  opt.seeds = 200;
+  const Result start = mesh(box, g2, opt);
+  opt.ovt.max_seeds = 1500;
+  const Result r = mesh(box, g2, opt);
+  // g2's Hessian varies too much for gamma = 5% at 1,500 cells: the budget is spent.
+  CHECK(r.report.refinement_rounds >= 1);
+  CHECK(r.report.refinement_inserted == 1300);
+  CHECK_FALSE(r.report.refinement_conditions_hold);
+  check_converged_valid(r, box, 1500);
+  // Smaller cells vary less (0.33 to 0.17 of the domain's variation here).
+  CHECK(r.report.ovt_quality->histograms[0].mean < 0.6 * start.report.ovt_quality->histograms[0].mean);
+  CHECK(r.report.ovt_quality->volume_spread < OvtQuality::beta1);
+  opt.ovt.max_seeds = 100;
+  CHECK_THROWS_WITH(mesh(box, g2, opt), Catch::Contains("is below the number to start from"));
+  opt.ovt.max_seeds = 1000;
+  opt.method = Method::Hierarchical;
+  CHECK_THROWS_WITH(mesh(box, g2, opt), Catch::Contains("refinement (Algorithm 1) runs with the exact method"));
+}
+
 TEST_CASE("OVT by the hierarchical method: every leaf and merge converged, the energy of the exact method") {
   const Domain torus = load_domain("torus");
   const ConvexFunction f = make_convex_function("aspect:4", torus);

@@ -150,6 +150,8 @@ TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejec
   check_rejected("--energy ovt --function g1 --field radial", "--field is the lp-cvt energy's");
   check_rejected("--energy ovt --function g1 --sizing -1", "--sizing must be a positive length");
   check_rejected("--sizing 0.1", "--sizing is the ovt energy's");
+  check_rejected("--refine-to 2000", "--refine-to is the ovt energy's");
+  check_rejected("--energy ovt --function g1 --seeds 500 --refine-to 100", "is below the number to start from");
   check_rejected("--energy power", "--energy must be lp-cvt or ovt");
 }
 
@@ -196,7 +198,7 @@ TEST_CASE("--help documents every option") {
   CHECK(o.code == 0);
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
                           "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "--boundary-skewness",
-                          "--feature-angle", "--no-quality", "--energy", "--function", "--sizing", "--dual-out", "test5-constant", "BD"})
+                          "--feature-angle", "--no-quality", "--energy", "--function", "--sizing", "--dual-out", "--refine-to", "test5-constant", "BD"})
     CHECK(o.out.find(opt) != std::string::npos);
 }
 

@@ -72,6 +72,11 @@ struct OvtOptions {
   /// A sizing field h: cells of volume about h^3, through rho of eq. (25)
   /// (empty: the sizes that f's Hessian gives, eq. 20). Excludes density.
   Field::Scalar sizing;
+  /// Algorithm 1 (exact method): from Options::seeds, rounds of 10 Lloyd
+  /// iterations alternate with a site inserted beside every cell that breaks
+  /// a sampling condition, up to this many seeds; then the usual solve.
+  /// 0 (default): the N seeds asked for, conditions only measured.
+  int max_seeds = 0;
 };
 
 /// The hierarchical method's own settings (IV-D).
@@ -148,6 +153,10 @@ struct Report {
   /// OVT with the quality report: its sampling conditions (ovt_quality.hpp),
   /// without the per-cell arrays (those are in Result::cell_data).
   std::optional<OvtQuality> ovt_quality;
+  /// OVT with refinement (OvtOptions::max_seeds): rounds, sites inserted,
+  /// and whether the last round found every cell within the conditions.
+  int refinement_rounds = 0, refinement_inserted = 0;
+  bool refinement_conditions_hold = false;
   CleanReport cleaning;
   // Hierarchical method only:
   int leaves = 0, merges = 0, junction_seeds = 0, removed_seeds = 0, bounding_box_seeds = 0;
