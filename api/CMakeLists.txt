@@ -1,3 +1,3 @@
 # cvtmesh::cvtmesh: the whole library, for users.
 cvtmesh_module_library(cvtmesh_api cvtmesh src/pipeline.cpp src/method_names.cpp src/memory_budget.cpp src/report_json.cpp src/ovt_refinement.cpp)
-target_link_libraries(cvtmesh_api PUBLIC cvtmesh_postprocess cvtmesh_merge PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cvtmesh_api PUBLIC cvtmesh_io cvtmesh_postprocess cvtmesh_merge PRIVATE nlohmann_json::nlohmann_json)

@@ -20,12 +20,12 @@
 #include "cvtmesh/engine/levy_liu.hpp"
 #include "cvtmesh/engine/ovt.hpp"
 #include "cvtmesh/engine/parallel.hpp"
-#include "cvtmesh/engine/seeds_io.hpp"
-#include "cvtmesh/engine/surface_io.hpp"
-#include "cvtmesh/engine/atomic_file.hpp"
+#include "cvtmesh/io/atomic_file.hpp"
+#include "cvtmesh/io/openfoam_writer.hpp"
+#include "cvtmesh/io/polymesh_io.hpp"
+#include "cvtmesh/io/seeds_io.hpp"
+#include "cvtmesh/io/surface_io.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
-#include "cvtmesh/postprocess/openfoam_writer.hpp"
-#include "cvtmesh/postprocess/polymesh_io.hpp"
 
 namespace {
 

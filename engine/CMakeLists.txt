@@ -4,13 +4,9 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/cubature.cpp
   src/box_tree.cpp
   src/domain.cpp
-  src/domain_io.cpp
-  src/gmsh_reader.cpp
-  src/surface_io.cpp
-  src/vtk_io.cpp
-  src/vtk_binary.cpp
+  src/profile_mesh.cpp
+  src/revolution.cpp
   src/builtin_domains.cpp
-  src/tetgen_adapter.cpp
   src/field.cpp
   src/delaunay.cpp
   src/regular.cpp
@@ -24,20 +20,13 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/sampling.cpp
   src/descent.cpp
   src/metric_lloyd.cpp
-  src/solver.cpp
-  src/seeds_io.cpp
-  src/atomic_file.cpp)
+  src/solver.cpp)
 target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
-# CGAL only where the Delaunay and regular triangulations are built.
-set_source_files_properties(src/delaunay.cpp src/regular.cpp PROPERTIES COMPILE_DEFINITIONS "CGAL_DISABLE_ROUNDING_MATH_CHECK")
+# CGAL only where the Delaunay and regular triangulations and the profiles of
+# the built-in volumes of revolution are built.
+set_source_files_properties(src/delaunay.cpp src/regular.cpp src/profile_mesh.cpp
+                            PROPERTIES COMPILE_DEFINITIONS "CGAL_DISABLE_ROUNDING_MATH_CHECK")
 target_link_libraries(cvtmesh_engine PRIVATE CGAL::CGAL)
-if(ZLIB_FOUND)
-  set_property(SOURCE src/vtk_binary.cpp APPEND PROPERTY COMPILE_DEFINITIONS CVTMESH_WITH_ZLIB)
-  target_link_libraries(cvtmesh_engine PRIVATE ZLIB::ZLIB)
-endif()
 # CGAL's parallel insertion (delaunay.cpp and regular.cpp only).
 set_property(SOURCE src/delaunay.cpp src/regular.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB NOMINMAX)
 target_link_libraries(cvtmesh_engine PRIVATE TBB::tbbmalloc)
-# TetGen (AGPL-3) only behind the adapter.
-set_source_files_properties(src/tetgen_adapter.cpp PROPERTIES COMPILE_DEFINITIONS TETLIBRARY)
-target_link_libraries(cvtmesh_engine PRIVATE ${TETGEN_LIBRARY})

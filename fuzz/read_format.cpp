@@ -14,13 +14,13 @@
 
 #include <unistd.h>
 
-#include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/error.hpp"
-#include "cvtmesh/engine/seeds_io.hpp"
-#include "cvtmesh/engine/surface_io.hpp"
-#include "cvtmesh/engine/vtk_io.hpp"
+#include "cvtmesh/io/domain_io.hpp"
+#include "cvtmesh/io/polymesh_io.hpp"
+#include "cvtmesh/io/seeds_io.hpp"
+#include "cvtmesh/io/surface_io.hpp"
+#include "cvtmesh/io/vtk_io.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
-#include "cvtmesh/postprocess/polymesh_io.hpp"
 #include "support/fuzz_input.hpp"
 
 namespace fs = std::filesystem;

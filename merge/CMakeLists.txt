@@ -1,3 +1,8 @@
-cvtmesh_module_library(cvtmesh_merge merge src/junction.cpp src/restricted_energy.cpp src/merge.cpp src/hierarchy.cpp
+cvtmesh_module_library(cvtmesh_merge merge
+  src/density_falloff.cpp
+  src/junction.cpp
+  src/restricted_energy.cpp
+  src/merge.cpp
+  src/hierarchy.cpp
   src/boundary_polish.cpp)
-target_link_libraries(cvtmesh_merge PUBLIC cvtmesh_kdtree cvtmesh_engine)
+target_link_libraries(cvtmesh_merge PUBLIC cvtmesh_kdtree cvtmesh_engine PRIVATE CGAL::CGAL)

@@ -14,12 +14,12 @@ function(cvtmesh_test name)
   catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
 endfunction()
 
-set(CVTMESH_TEST_LIBS cvtmesh_engine)
+# The engine's tests read their volumes through io/ as users do.
+set(CVTMESH_TEST_LIBS cvtmesh_io)
 cvtmesh_test(test_engine
   engine/test_convex_cell.cpp
   engine/test_cubature.cpp
   engine/test_domain.cpp
-  engine/test_readers.cpp
   engine/test_rvd.cpp
   engine/test_energy.cpp
   engine/test_levy_liu.cpp
@@ -27,9 +27,12 @@ cvtmesh_test(test_engine
   engine/test_solver.cpp
   engine/test_metric_lloyd.cpp)
 
-set(CVTMESH_TEST_LIBS cvtmesh_postprocess)
-cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp postprocess/test_polymesh_io.cpp
-  postprocess/test_boundary_merge.cpp)
+set(CVTMESH_TEST_LIBS cvtmesh_io)
+cvtmesh_test(test_io io/test_readers.cpp io/test_polymesh_io.cpp)
+if(CVTMESH_WITH_TETGEN)
+  target_compile_definitions(test_io PRIVATE CVTMESH_WITH_TETGEN)
+endif()
+cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp postprocess/test_boundary_merge.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_api)
 cvtmesh_test(test_api api/test_regression.cpp api/test_degenerate.cpp api/test_ovt.cpp)
@@ -110,24 +113,30 @@ if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE AND NOT CVTMESH_TSAN)
   set(src ${PROJECT_SOURCE_DIR})
   add_executable(test_readers_asan
     ${src}/engine/src/parallel.cpp ${src}/engine/src/convex_cell.cpp ${src}/engine/src/box_tree.cpp
-    ${src}/engine/src/domain.cpp ${src}/engine/src/domain_io.cpp ${src}/engine/src/gmsh_reader.cpp
-    ${src}/engine/src/surface_io.cpp ${src}/engine/src/vtk_io.cpp ${src}/engine/src/vtk_binary.cpp
-    ${src}/engine/src/builtin_domains.cpp
-    ${src}/engine/src/tetgen_adapter.cpp
-    ${src}/postprocess/src/polymesh.cpp ${src}/postprocess/src/polymesh_io.cpp ${src}/postprocess/src/cell_geometry.cpp
-    ${src}/postprocess/src/mesh_check.cpp ${src}/postprocess/src/openfoam_writer.cpp
-    engine/test_domain.cpp engine/test_readers.cpp postprocess/test_polymesh_io.cpp main.cpp)
-  target_include_directories(test_readers_asan PRIVATE ${src}/engine/include ${src}/postprocess/include
-                             ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_readers_asan PRIVATE TETLIBRARY CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
-                             CVTMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    ${src}/engine/src/domain.cpp ${src}/engine/src/builtin_domains.cpp ${src}/engine/src/revolution.cpp
+    ${src}/engine/src/profile_mesh.cpp
+    ${src}/io/src/domain_io.cpp ${src}/io/src/gmsh_reader.cpp ${src}/io/src/surface_io.cpp ${src}/io/src/vtk_io.cpp
+    ${src}/io/src/vtk_binary.cpp ${src}/io/src/polymesh_io.cpp ${src}/io/src/openfoam_writer.cpp
+    ${src}/io/src/atomic_file.cpp
+    ${src}/postprocess/src/polymesh.cpp ${src}/postprocess/src/cell_geometry.cpp ${src}/postprocess/src/mesh_check.cpp
+    engine/test_domain.cpp io/test_readers.cpp io/test_polymesh_io.cpp main.cpp)
+  target_include_directories(test_readers_asan PRIVATE ${src}/engine/include ${src}/io/include
+                             ${src}/postprocess/include ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_readers_asan PRIVATE CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+                             CVTMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" CGAL_DISABLE_ROUNDING_MATH_CHECK)
   # (-Wno-maybe-uninitialized: GCC 12 misreports std::function inside <regex> at -O1.)
   target_compile_options(test_readers_asan PRIVATE -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
                          -Wno-maybe-uninitialized
                          -fno-sanitize-recover=all)
   target_link_options(test_readers_asan PRIVATE -fsanitize=address,undefined)
   cvtmesh_compile_settings(test_readers_asan)
-  target_link_libraries(test_readers_asan PRIVATE Catch2::Catch2 Eigen3::Eigen TBB::tbb ${TETGEN_LIBRARY})
+  target_link_libraries(test_readers_asan PRIVATE Catch2::Catch2 Eigen3::Eigen TBB::tbb CGAL::CGAL)
+  if(CVTMESH_WITH_TETGEN)
+    target_sources(test_readers_asan PRIVATE ${src}/tetgen/src/tetrahedralize.cpp)
+    target_include_directories(test_readers_asan PRIVATE ${src}/tetgen/include)
+    target_compile_definitions(test_readers_asan PRIVATE CVTMESH_WITH_TETGEN TETLIBRARY)
+    target_link_libraries(test_readers_asan PRIVATE ${TETGEN_LIBRARY})
+  endif()
   if(ZLIB_FOUND)
     target_compile_definitions(test_readers_asan PRIVATE CVTMESH_WITH_ZLIB)
     target_link_libraries(test_readers_asan PRIVATE ZLIB::ZLIB)

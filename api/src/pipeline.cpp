@@ -12,6 +12,7 @@
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/kdtree/vegas.hpp"
 #include "cvtmesh/merge/boundary_polish.hpp"
+#include "cvtmesh/merge/density_falloff.hpp"
 #include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/conformity.hpp"

@@ -3,26 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
+#include <vector>
 
-#include "cvtmesh/engine/tetgen_adapter.hpp"
+#include "revolution.hpp"
 
 namespace cvtmesh {
 
 namespace {
-
-std::string switches_for(double volume, int tets) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "pq1.414a" << 2.0 * volume / tets;
-  return s.str();
-}
-
-// Appends the two triangles of the quad (a, b, c, d).
-void add_quad(Surface& s, int a, int b, int c, int d) {
-  s.facet.push_back({a, b, c});
-  s.facet.push_back({a, c, d});
-}
 
 // The box cut into n[0] x n[1] x n[2] cells, each split into six tetrahedra
 // along its main diagonal (Kuhn's subdivision: conforming across cells).
@@ -76,80 +63,49 @@ std::array<int, 3> cells_for(const Vec3& side, int tets) {
   return n;
 }
 
+// Edge bound of a profile swept in `segments` turns into about `tets`
+// tetrahedra (three per swept triangle, equilateral ones of that edge).
+double profile_edge(double area, int segments, int tets) {
+  const double triangles = std::max(1.0, tets / (3.0 * segments));
+  return std::sqrt(4 * area / (std::sqrt(3.0) * triangles));
+}
+
 }  // namespace
 
 Domain make_torus(double R, double r, int tets) {
   const int nu = 48, nv = 16;
-  Surface s;
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
-      s.point.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
-                           r * std::sin(v));
-    }
-  auto id = [&](int i, int j) { return (i % nu) * nv + (j % nv); };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) add_quad(s, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-  return tetrahedralize(s, switches_for(2 * M_PI * M_PI * R * r * r, tets), "torus");
+  std::vector<Eigen::Vector2d> loop;
+  for (int j = 0; j < nv; ++j) {
+    const double v = 2 * M_PI * j / nv;
+    loop.emplace_back(R + r * std::cos(v), r * std::sin(v));
+  }
+  return revolve(mesh_profile(loop, profile_edge(M_PI * r * r, nu, tets)), nu, "torus");
 }
 
 Domain make_sphere_hole(double hole) {
   const int nphi = 40, ntheta = 20, nz = 12;
   const double theta0 = std::asin(hole), ztop = std::cos(theta0);
-  Surface s;
-  // Sphere rings from the top circle (theta0) to the bottom one (pi - theta0).
+  // The sphere's arc from the top circle (theta0) to the bottom one (pi -
+  // theta0), then the hole's wall back up.
+  std::vector<Eigen::Vector2d> loop;
   for (int i = 0; i <= ntheta; ++i) {
     const double th = theta0 + (M_PI - 2 * theta0) * i / ntheta;
-    for (int k = 0; k < nphi; ++k) {
-      const double ph = 2 * M_PI * k / nphi;
-      s.point.emplace_back(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-    }
+    loop.emplace_back(std::sin(th), std::cos(th));
   }
-  auto sphere = [&](int i, int k) { return i * nphi + (k % nphi); };
-  // Inner cylinder rings strictly between the two circles.
-  const int first_cyl = static_cast<int>(s.point.size());
-  for (int i = 1; i < nz; ++i) {
-    const double z = ztop - 2 * ztop * i / nz;
-    for (int k = 0; k < nphi; ++k) {
-      const double ph = 2 * M_PI * k / nphi;
-      s.point.emplace_back(hole * std::cos(ph), hole * std::sin(ph), z);
-    }
-  }
-  auto cyl = [&](int i, int k) {
-    if (i == 0) return sphere(0, k);
-    if (i == nz) return sphere(ntheta, k);
-    return first_cyl + (i - 1) * nphi + (k % nphi);
-  };
-  for (int i = 0; i < ntheta; ++i)
-    for (int k = 0; k < nphi; ++k) add_quad(s, sphere(i, k), sphere(i + 1, k), sphere(i + 1, k + 1), sphere(i, k + 1));
-  for (int i = 0; i < nz; ++i)
-    for (int k = 0; k < nphi; ++k) add_quad(s, cyl(i, k), cyl(i, k + 1), cyl(i + 1, k + 1), cyl(i + 1, k));
-  const double volume = 4.0 / 3.0 * M_PI - M_PI * hole * hole * 2 * ztop;
-  return tetrahedralize(s, switches_for(volume, 6000), "sphere-hole");
+  for (int i = nz - 1; i >= 1; --i) loop.emplace_back(hole, ztop - 2 * ztop * i / nz);
+  const double area = M_PI / 2 - theta0 - hole * ztop;  // of the profile
+  return revolve(mesh_profile(loop, profile_edge(area, nphi, 6000)), nphi, "sphere-hole");
 }
 
 Domain make_sphere(double radius, int tets) {
   const int nphi = 40, ntheta = 20;
-  Surface s;
-  s.point.emplace_back(0, 0, radius);
-  for (int i = 1; i < ntheta; ++i) {
+  // The meridian from pole to pole; the axis closes the profile.
+  std::vector<Eigen::Vector2d> loop;
+  for (int i = 0; i <= ntheta; ++i) {
     const double th = M_PI * i / ntheta;
-    for (int k = 0; k < nphi; ++k) {
-      const double ph = 2 * M_PI * k / nphi;
-      s.point.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::sin(th) * std::sin(ph),
-                           radius * std::cos(th));
-    }
+    loop.emplace_back(i == 0 || i == ntheta ? 0.0 : radius * std::sin(th), radius * std::cos(th));
   }
-  const int south = static_cast<int>(s.point.size());
-  s.point.emplace_back(0, 0, -radius);
-  auto ring = [&](int i, int k) { return 1 + (i - 1) * nphi + (k % nphi); };
-  for (int k = 0; k < nphi; ++k) {
-    s.facet.push_back({0, ring(1, k), ring(1, k + 1)});
-    s.facet.push_back({south, ring(ntheta - 1, k + 1), ring(ntheta - 1, k)});
-  }
-  for (int i = 1; i + 1 < ntheta; ++i)
-    for (int k = 0; k < nphi; ++k) add_quad(s, ring(i, k), ring(i + 1, k), ring(i + 1, k + 1), ring(i, k + 1));
-  return tetrahedralize(s, switches_for(4.0 / 3.0 * M_PI * radius * radius * radius, tets), "sphere");
+  return revolve(mesh_profile(loop, profile_edge(M_PI * radius * radius / 2, nphi, tets)), nphi, "sphere");
 }
 
 Domain make_box(const Box& box, int tets) {

@@ -416,6 +416,12 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const 
       rvd.cell(i, pieces);
       cells[k] = cell_polygons(i, pieces, voi, rvd, seeds, merge);
     });
+    // PolyMesh indexes with int; a block adds far fewer than 2^26 face points.
+    constexpr std::size_t kRoom = std::numeric_limits<int>::max() - (std::size_t{1} << 26);
+    if (mesh.face_points.size() > kRoom || mesh.points.size() > kRoom)
+      throw InputError("the mesh of " + std::to_string(n) + " cells outgrows PolyMesh's 32-bit indices (" +
+                       std::to_string(mesh.face_points.size()) + " face points after " + std::to_string(first) +
+                       " cells)");
     for (int k = 0; k < count; ++k) {
       const int i = first + k;
       const CellPolygons& cp = cells[k];

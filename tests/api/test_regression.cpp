@@ -51,12 +51,15 @@ void check_run(const Result& r, const Domain& d) {
 // field varies: it moved from 0.00014565655455213607, +6e-6), then the box's
 // tetrahedra (a grid instead of TetGen's quality mesh: other initial seeds;
 // 4.4985587520001388e-06 before, still far from converged after 15 iterations),
-// then Lloyd in the metric of the uniform anisotropy (4.6732096255727443e-06 before).
+// then Lloyd in the metric of the uniform anisotropy (4.6732096255727443e-06 before),
+// then the torus tetrahedralised as a volume of revolution instead of by
+// TetGen (the same polyhedron, other initial seeds: 0.000145664566271563
+// before, +0.27% after 15 iterations).
 // Tolerance 1e-6 relative: the pipeline is deterministic (fixed seed, sums in
 // seed order), so only a change of compiler or of floating-point environment
 // may move it, and such a change should be looked at.
 constexpr double REGRESSION_BOX_ENERGY = 4.4406614849197102e-06;
-constexpr double REGRESSION_TORUS_ENERGY = 0.000145664566271563;
+constexpr double REGRESSION_TORUS_ENERGY = 0.00014606442008440658;
 
 // Runs the stored case and compares its final energy with the stored value.
 void check_regression(const std::string& domain, const std::string& field, double stored) {
@@ -214,8 +217,13 @@ TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by 
   // every cell is a boundary cell or next to one, and the hierarchical result,
   // polished, converges 1.2% above the exact method's (2.3% before Lloyd ran
   // in the constant anisotropy's metric): the 1% of the regression issue is
-  // not met here.
-  check_methods("torus:1,0.17", "constant", 1000, {4.8838226128157618e-07, 4.883822612855135e-07, 4.9444028375069533e-07}, 1.02);
+  // not met here. The torus as a volume of revolution (instead of TetGen's
+  // mesh of the same polyhedron) moved the exact and Levy-Liu runs, which
+  // sample their initial seeds in its tetrahedra, from 4.8838e-07 to
+  // 4.9568e-07: over sampling seeds 1-4 both VOIs end between 4.88e-07 and
+  // 5.04e-07 (medians 4.97e-07 and 4.98e-07). The hierarchical run, which
+  // samples the bounding box, kept its energy to 1e-6.
+  check_methods("torus:1,0.17", "constant", 1000, {4.9568051743154997e-07, 4.9568051995010651e-07, 4.9444028375069533e-07}, 1.02);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {

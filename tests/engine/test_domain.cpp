@@ -1,13 +1,15 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <vector>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
-#include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/io/domain_io.hpp"
 #include "support/files.hpp"
 #include "support/tools.hpp"
 
@@ -53,15 +55,64 @@ TEST_CASE("a box is a grid of nearly cubic cells, with one layer across a thin s
   CHECK(spanning == static_cast<int>(plate.tets().size()));
 }
 
-TEST_CASE("built-in TetGen domains have the expected volumes") {
+namespace {
+
+// The volume of the polygon `loop` of the (rho, z) half-plane swept about z
+// through n chord-wedges: each turn's wedge has volume sin(2 pi / n) times
+// the integral of rho over the polygon (Green's formula), whatever the
+// tetrahedra that fill it.
+double swept_volume(const std::vector<std::array<double, 2>>& loop, int n) {
+  double rho_area = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const auto& p = loop[i];
+    const auto& q = loop[(i + 1) % loop.size()];
+    rho_area += (p[0] + q[0]) * (p[0] * q[1] - q[0] * p[1]) / 6;
+  }
+  return n * std::sin(2 * M_PI / n) * std::abs(rho_area);
+}
+
+// Tetrahedra that meet at a point of the VOI's boundary (the largest count).
+std::size_t most_tets_at_a_point(const Domain& d) {
+  std::vector<std::size_t> at(d.points().size(), 0);
+  for (const auto& t : d.tets())
+    for (int v : t) ++at[v];
+  return *std::max_element(at.begin(), at.end());
+}
+
+}  // namespace
+
+TEST_CASE("built-in volumes of revolution have the volume of their polyhedral surface, without TetGen") {
+  std::vector<std::array<double, 2>> torus_loop;  // 16 points on the circle of radius 0.4 about rho = 1
+  for (int j = 0; j < 16; ++j) torus_loop.push_back({1 + 0.4 * std::cos(2 * M_PI * j / 16), 0.4 * std::sin(2 * M_PI * j / 16)});
   const Domain torus = load_domain("torus");
-  // A polygonal torus (48 x 16) is a little smaller than 2 pi^2 R r^2.
+  CHECK(torus.volume() == Approx(swept_volume(torus_loop, 48)).epsilon(1e-12));
   CHECK(torus.volume() == Approx(2 * M_PI * M_PI * 0.16).epsilon(0.03));
   CHECK_FALSE(torus.is_convex());
-  const Domain hole = load_domain("sphere-hole");
-  CHECK_FALSE(hole.is_convex());
-  CHECK(hole.volume() > 3.0);
-  CHECK(hole.volume() < 4.0 / 3.0 * M_PI);
+  CHECK(torus.tets().size() > 2000);
+  CHECK(torus.tets().size() < 8000);
+  // More tetrahedra on request, the same volume.
+  const Domain fine = make_torus(1, 0.4, 20000);
+  CHECK(fine.tets().size() > 3 * torus.tets().size());
+  CHECK(fine.volume() == Approx(torus.volume()).epsilon(1e-12));
+
+  const double hole = 0.3, theta0 = std::asin(hole), ztop = std::cos(theta0);
+  std::vector<std::array<double, 2>> hole_loop;  // 21 points on the sphere, 11 on the wall
+  for (int i = 0; i <= 20; ++i) {
+    const double th = theta0 + (M_PI - 2 * theta0) * i / 20;
+    hole_loop.push_back({std::sin(th), std::cos(th)});
+  }
+  for (int i = 11; i >= 1; --i) hole_loop.push_back({hole, ztop - 2 * ztop * i / 12});
+  const Domain drilled = load_domain("sphere-hole");
+  CHECK(drilled.volume() == Approx(swept_volume(hole_loop, 40)).epsilon(1e-12));
+  CHECK_FALSE(drilled.is_convex());
+
+  std::vector<std::array<double, 2>> meridian;  // pole to pole, closed by the axis
+  for (int i = 0; i <= 20; ++i) meridian.push_back({i % 20 == 0 ? 0.0 : std::sin(M_PI * i / 20), std::cos(M_PI * i / 20)});
+  const Domain ball = load_domain("sphere");
+  CHECK(ball.volume() == Approx(swept_volume(meridian, 40)).epsilon(1e-12));
+  // Points on the axis are shared by every turn; the interior ones are met
+  // by a few dozen tetrahedra, not by all the sweep's.
+  CHECK(most_tets_at_a_point(ball) < ball.tets().size() / 10);
 }
 
 TEST_CASE("inverted and degenerate tetrahedra are rejected, naming the element") {

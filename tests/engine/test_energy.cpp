@@ -3,7 +3,7 @@
 #include <random>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
-#include "cvtmesh/engine/domain_io.hpp"
+#include "cvtmesh/io/domain_io.hpp"
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 

@@ -57,7 +57,9 @@ TEST_CASE("Levy-Liu: the gradient is exact at seeds it optimised") {
   opt.lloyd_iterations = 5;
   opt.max_iterations = 15;
   const std::vector<Vec3> seeds = optimise(sample_seeds(torus, field, 120, 29), region, model, opt).seeds;
-  check_gradient_of(region, *model.at(4, Derivatives::Gradient), seeds, 11, "torus, periodic, optimised", 1e-6);
+  // The default 1e-5: at these seeds some components are 1e-3 of the
+  // largest, where the differences' rounding is a few 1e-6 of them.
+  check_gradient_of(region, *model.at(4, Derivatives::Gradient), seeds, 11, "torus, periodic, optimised");
   // The total gradient the solver uses is the same.
   const Evaluation a = evaluate(region, *model.at(4, Derivatives::Gradient), seeds);
   const Evaluation b = evaluate(region, *model.at(4, Derivatives::Total), seeds);

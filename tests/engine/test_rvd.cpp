@@ -3,10 +3,10 @@
 #include <random>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
-#include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/io/domain_io.hpp"
 
 using namespace cvtmesh;
 

@@ -12,6 +12,7 @@
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/merge/boundary_polish.hpp"
+#include "cvtmesh/merge/density_falloff.hpp"
 #include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/merge/junction.hpp"
 #include "cvtmesh/merge/merge.hpp"

@@ -4,15 +4,15 @@
 #include <set>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
-#include "cvtmesh/engine/domain_io.hpp"
+#include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/io/domain_io.hpp"
+#include "cvtmesh/io/openfoam_writer.hpp"
+#include "cvtmesh/io/vtk_io.hpp"
+#include "cvtmesh/io/vtu_writer.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
-#include "cvtmesh/postprocess/openfoam_writer.hpp"
-#include "cvtmesh/engine/error.hpp"
-#include "cvtmesh/engine/vtk_io.hpp"
-#include "cvtmesh/postprocess/vtu_writer.hpp"
 #include "support/files.hpp"
 
 using namespace cvtmesh;

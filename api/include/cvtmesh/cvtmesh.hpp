@@ -20,10 +20,11 @@
 
 #include "cvtmesh/engine/convex_function.hpp"
 #include "cvtmesh/engine/domain.hpp"
-#include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/field.hpp"
 #include "cvtmesh/engine/solver.hpp"
+#include "cvtmesh/io/domain_io.hpp"
+#include "cvtmesh/io/vtu_writer.hpp"
 #include "cvtmesh/merge/hierarchy.hpp"
 #include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
@@ -31,7 +32,6 @@
 #include "cvtmesh/postprocess/ovt_quality.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
 #include "cvtmesh/postprocess/quality.hpp"
-#include "cvtmesh/postprocess/vtu_writer.hpp"
 
 namespace cvtmesh {
 

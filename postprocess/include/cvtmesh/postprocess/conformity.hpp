@@ -1,25 +1,16 @@
-// The conformity heuristic of the hierarchical method (IV-D3).
-// Pre-processing (a): the density is multiplied by a factor that falls off
-// away from the VOI, so that seeds stay in or near it. Post-processing: the
-// diagram of the seeds is clipped by the VOI once, and the seeds whose clipped
-// cells are empty or small are dropped; the caller rebuilds the restricted
-// diagram of the rest, which fills the gaps they leave.
+// The post-processing of the hierarchical method's conformity heuristic
+// (IV-D3; its pre-processing is in merge/density_falloff.hpp): the diagram of
+// the seeds is clipped by the VOI once, and the seeds whose clipped cells are
+// empty or small are dropped; the caller rebuilds the restricted diagram of
+// the rest, which fills the gaps they leave.
 #pragma once
 #include <optional>
 #include <vector>
 
 #include "cvtmesh/engine/delaunay.hpp"
 #include "cvtmesh/engine/domain.hpp"
-#include "cvtmesh/engine/field.hpp"
 
 namespace cvtmesh {
-
-/// rho'(y) = rho(y) s(y) with s = 1 in the VOI and max(floor, exp(-(d/length)^2))
-/// outside, d the distance to the VOI's boundary. s is tabulated on a 48^3 grid
-/// over the bounding box and interpolated trilinearly (cheap at every cubature
-/// point, continuous). M keeps its frame and magnitudes, eq. (10) rescaling it.
-/// The returned field refers to `field`, which must outlive it.
-Field density_falloff(const Field& field, const Domain& voi, double length, double floor = 1e-3);
 
 /// seeds: points optimised over box. Keeps seed i when its cell clipped by
 /// the VOI keeps at least `threshold` of the volume its cell has in the box

@@ -17,8 +17,8 @@
 
 #include "cvtmesh/engine/convex_function.hpp"
 #include "cvtmesh/engine/domain.hpp"
+#include "cvtmesh/postprocess/cell_array.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
-#include "cvtmesh/postprocess/vtu_writer.hpp"
 
 namespace cvtmesh {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "cvtmesh/postprocess/cell_array.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
-#include "cvtmesh/postprocess/vtu_writer.hpp"
 
 namespace cvtmesh {
 

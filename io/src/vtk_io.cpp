@@ -1,4 +1,4 @@
-#include "cvtmesh/engine/vtk_io.hpp"
+#include "cvtmesh/io/vtk_io.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
-#include "cvtmesh/engine/atomic_file.hpp"
+#include "cvtmesh/io/atomic_file.hpp"
+
 #include "cvtmesh/engine/error.hpp"
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "cvtmesh/engine/surface_io.hpp"
+#include "cvtmesh/io/surface_io.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,6 +7,9 @@
 #include <map>
 
 #include "cvtmesh/engine/error.hpp"
+#ifdef CVTMESH_WITH_TETGEN
+#include "cvtmesh/tetgen/tetrahedralize.hpp"
+#endif
 #include "text_tokens.hpp"
 
 namespace cvtmesh {
@@ -162,30 +165,25 @@ Surface read_off(const std::string& path) {
 }
 
 Surface read_obj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
+  Tokens t(path);
   Builder b;
   std::vector<int> id;
   std::map<std::string, int> group;
-  int label = 0, number = 0;
-  std::string line;
-  bool any = false;
-  while (std::getline(in, line)) {
-    ++number;
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    std::istringstream words(line);
-    std::string key;
-    if (!(words >> key)) continue;
-    any = true;
+  int label = 0;
+  while (!t.done()) {
+    const int number = t.line();
+    const std::vector<std::string> words = t.line_words();
+    const std::string& key = words[0];
     const std::string at = path + ":" + std::to_string(number) + ": ";
     if (key == "v") {
       Vec3 p;
-      if (!(words >> p.x() >> p.y() >> p.z()) || !p.allFinite()) throw InputError(at + "expected 'v x y z'");
+      for (int k = 0; k < 3; ++k)
+        if (words.size() < 4 || !parse_number(words[k + 1], p[k])) throw InputError(at + "expected 'v x y z'");
       id.push_back(b.point(p));
     } else if (key == "f") {
       std::vector<int> loop;
-      std::string item;
-      while (words >> item) {
+      for (std::size_t w = 1; w < words.size(); ++w) {
+        const std::string& item = words[w];
         char* end = nullptr;
         const long v = std::strtol(item.c_str(), &end, 10);
         if (end == item.c_str() || (*end != '\0' && *end != '/')) throw InputError(at + "expected a vertex index, found '" + item + "'");
@@ -196,8 +194,8 @@ Surface read_obj(const std::string& path) {
       }
       b.facet(loop, label, number);
     } else if (key == "g" || key == "o") {
-      std::string name, w;
-      while (words >> w) name += (name.empty() ? "" : " ") + w;
+      std::string name;
+      for (std::size_t w = 1; w < words.size(); ++w) name += (name.empty() ? "" : " ") + words[w];
       if (name.empty()) {
         label = 0;
         continue;
@@ -210,7 +208,6 @@ Surface read_obj(const std::string& path) {
       throw InputError(at + "expected an OBJ statement (v, f, g, o, ...), found '" + key + "'");
     }
   }
-  if (!any) throw InputError(path + ": file is empty");
   if (b.surface.label_name.empty()) b.surface.label.clear();
   check_closed(path, b);
   return b.surface;
@@ -225,13 +222,27 @@ Surface read_surface(const std::string& path) {
   throw InputError(path + ": unknown surface format (expected .stl, .off or .obj)");
 }
 
+bool surfaces_supported() {
+#ifdef CVTMESH_WITH_TETGEN
+  return true;
+#else
+  return false;
+#endif
+}
+
 Domain tetrahedralize_surface(const std::string& path, const std::string& switches) {
   for (char c : switches)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '/')
       throw InputError("TetGen switches '" + switches + "' contain '" + std::string(1, c) + "'");
   if (switches.find('p') == std::string::npos)
     throw InputError("TetGen switches '" + switches + "' must contain 'p' (tetrahedralise a surface)");
-  return tetrahedralize(read_surface(path), switches, path);
+  const Surface surface = read_surface(path);
+#ifdef CVTMESH_WITH_TETGEN
+  return tetrahedralize(surface, switches, path);
+#else
+  throw InputError(path + ": surface inputs need TetGen, and this cvtmesh was built without it "
+                   "(CVTMESH_WITH_TETGEN=OFF); give a tetrahedral mesh instead");
+#endif
 }
 
 }  // namespace cvtmesh

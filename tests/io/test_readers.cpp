@@ -6,10 +6,10 @@
 #include <fstream>
 #include <iterator>
 
-#include "cvtmesh/engine/domain_io.hpp"
 #include "cvtmesh/engine/error.hpp"
-#include "cvtmesh/engine/surface_io.hpp"
-#include "cvtmesh/engine/vtk_io.hpp"
+#include "cvtmesh/io/domain_io.hpp"
+#include "cvtmesh/io/surface_io.hpp"
+#include "cvtmesh/io/vtk_io.hpp"
 #include "support/files.hpp"
 #include "support/tools.hpp"
 
@@ -138,7 +138,9 @@ TEST_CASE("corrupt binary VTU files are rejected, never read out of bounds") {
   }
 }
 
+#ifdef CVTMESH_WITH_TETGEN
 TEST_CASE("closed surfaces (OFF, OBJ, ASCII and binary STL) are tetrahedralised by TetGen") {
+  REQUIRE(surfaces_supported());
   const Domain off = load_domain(write_file("cube.off", kCubeOff));
   CHECK(off.volume() == Approx(1.0).epsilon(1e-12));
   const Domain obj = load_domain(write_file("cube.obj", cube_obj()));
@@ -167,6 +169,15 @@ TEST_CASE("an STL surface written by gmsh itself is read") {
   const Domain d = load_domain(stl);
   CHECK(d.volume() == Approx(2.0).epsilon(1e-6));
 }
+#else
+TEST_CASE("built without TetGen, a closed surface is read, then refused by name") {
+  REQUIRE_FALSE(surfaces_supported());
+  const Surface obj = read_surface(write_file("cube.obj", cube_obj()));
+  CHECK(obj.label_name.size() == 2);
+  CHECK_THROWS_WITH(load_domain(write_file("cube.off", kCubeOff)),
+                    Contains("cube.off: surface inputs need TetGen") && Contains("CVTMESH_WITH_TETGEN=OFF"));
+}
+#endif
 
 TEST_CASE("open or inconsistently oriented surfaces are rejected before TetGen") {
   CHECK_THROWS_WITH(load_domain(write_file("open.obj", cube_obj(true))), Contains("open"));

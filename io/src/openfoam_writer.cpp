@@ -1,4 +1,5 @@
-#include "cvtmesh/postprocess/openfoam_writer.hpp"
+#include "cvtmesh/io/openfoam_writer.hpp"
+
 #include "cvtmesh/engine/error.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "cvtmesh/postprocess/polymesh_io.hpp"
+#include "cvtmesh/io/polymesh_io.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -9,7 +9,7 @@
 #include <map>
 
 #include "cvtmesh/engine/error.hpp"
-#include "cvtmesh/engine/vtk_io.hpp"
+#include "cvtmesh/io/vtk_io.hpp"
 
 namespace cvtmesh {
 
@@ -115,7 +115,10 @@ PolyMesh from_vtu(const std::string& path, std::vector<std::string>& problems) {
   return mesh;
 }
 
-// One OpenFOAM polyMesh file: the FoamFile header, then a list.
+// One OpenFOAM polyMesh file: the FoamFile header, then a list. Not on the
+// shared tokenizer (text_tokens.hpp): a binary polyMesh list is raw bytes
+// between parentheses, and ASCII lists need no space around them ("3(0 1 2)"),
+// so this reads the file as a character stream.
 class FoamFile {
  public:
   explicit FoamFile(const fs::path& path) : path_(path.string()) {

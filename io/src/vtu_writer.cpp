@@ -1,11 +1,11 @@
-#include "cvtmesh/postprocess/vtu_writer.hpp"
+#include "cvtmesh/io/vtu_writer.hpp"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
-#include "cvtmesh/engine/atomic_file.hpp"
+#include "cvtmesh/io/atomic_file.hpp"
 
 #ifdef CVTMESH_WITH_ZLIB
 #include <zlib.h>

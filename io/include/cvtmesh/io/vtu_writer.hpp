@@ -9,14 +9,10 @@
 #include <utility>
 #include <vector>
 
+#include "cvtmesh/postprocess/cell_array.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
 
 namespace cvtmesh {
-
-struct CellArray {
-  std::string name;
-  std::vector<double> value;  ///< #cells
-};
 
 enum class VtuEncoding { Binary, Ascii };
 

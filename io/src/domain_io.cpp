@@ -1,4 +1,4 @@
-#include "cvtmesh/engine/domain_io.hpp"
+#include "cvtmesh/io/domain_io.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -6,8 +6,8 @@
 
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/error.hpp"
-#include "cvtmesh/engine/surface_io.hpp"
-#include "cvtmesh/engine/vtk_io.hpp"
+#include "cvtmesh/io/surface_io.hpp"
+#include "cvtmesh/io/vtk_io.hpp"
 #include "text_tokens.hpp"
 
 namespace cvtmesh {

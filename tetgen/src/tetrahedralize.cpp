@@ -1,4 +1,4 @@
-#include "cvtmesh/engine/tetgen_adapter.hpp"
+#include "cvtmesh/tetgen/tetrahedralize.hpp"
 
 #include <tetgen.h>
 

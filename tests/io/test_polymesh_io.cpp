@@ -7,9 +7,9 @@
 #include <random>
 
 #include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/io/openfoam_writer.hpp"
+#include "cvtmesh/io/polymesh_io.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
-#include "cvtmesh/postprocess/openfoam_writer.hpp"
-#include "cvtmesh/postprocess/polymesh_io.hpp"
 #include "support/files.hpp"
 #include "support/fuzz_input.hpp"
 #include "support/polyhedra_vtu.hpp"
