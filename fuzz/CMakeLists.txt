@@ -12,7 +12,6 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(ZLIB)
-find_library(TETGEN_LIBRARY tet REQUIRED)
 find_package(CGAL REQUIRED)  # the built-in volumes' profiles
 
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -24,16 +23,15 @@ add_library(cvtmesh_readers STATIC
   ${src}/engine/src/profile_mesh.cpp
   ${src}/io/src/domain_io.cpp ${src}/io/src/gmsh_reader.cpp ${src}/io/src/surface_io.cpp ${src}/io/src/vtk_io.cpp
   ${src}/io/src/vtk_binary.cpp ${src}/io/src/seeds_io.cpp ${src}/io/src/atomic_file.cpp ${src}/io/src/polymesh_io.cpp
-  ${src}/tetgen/src/tetrahedralize.cpp
   ${src}/postprocess/src/polymesh.cpp ${src}/postprocess/src/cell_geometry.cpp ${src}/postprocess/src/mesh_check.cpp)
-target_include_directories(cvtmesh_readers PUBLIC ${src}/engine/include ${src}/io/include ${src}/tetgen/include
-                           ${src}/postprocess/include)
+target_include_directories(cvtmesh_readers PUBLIC ${src}/engine/include ${src}/io/include ${src}/postprocess/include)
 target_compile_features(cvtmesh_readers PUBLIC cxx_std_17)
-target_compile_definitions(cvtmesh_readers PRIVATE TETLIBRARY CVTMESH_WITH_TETGEN CGAL_DISABLE_ROUNDING_MATH_CHECK)
+# The surface readers are fuzzed up to the surface, before any tetrahedralisation: no TetGen.
+target_compile_definitions(cvtmesh_readers PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 target_compile_options(cvtmesh_readers PUBLIC -O1 -g ${sanitizers} -fsanitize=fuzzer-no-link)
 target_link_options(cvtmesh_readers PUBLIC ${sanitizers})
-target_link_libraries(cvtmesh_readers PUBLIC Eigen3::Eigen TBB::tbb CGAL::CGAL ${TETGEN_LIBRARY})
+target_link_libraries(cvtmesh_readers PUBLIC Eigen3::Eigen TBB::tbb CGAL::CGAL)
 if(ZLIB_FOUND)
   target_compile_definitions(cvtmesh_readers PRIVATE CVTMESH_WITH_ZLIB)
   target_link_libraries(cvtmesh_readers PUBLIC ZLIB::ZLIB)
