@@ -14,8 +14,9 @@ function(cvtmesh_compile_settings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra $<$<BOOL:${CVTMESH_WERROR}>:-Werror>)
 endfunction()
 
-# A library of one module: its headers under <module>/include (installed as
-# they are), exported as cvtmesh::<export_name>.
+# A library of one module: its headers under <module>/include, exported as
+# cvtmesh::<export_name>. Only the headers named by cvtmesh_public_headers are
+# installed; the others are internal to the build.
 function(cvtmesh_module_library target export_name)
   add_library(${target} ${ARGN})
   add_library(cvtmesh::${export_name} ALIAS ${target})
@@ -35,5 +36,14 @@ function(cvtmesh_module_library target export_name)
   install(TARGETS ${target} EXPORT cvtmeshTargets
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
+endfunction()
+
+# The installed headers of the module in the current directory, given by
+# their paths under include/: the API (cvtmesh/cvtmesh.hpp) and what it
+# includes, nothing else (tests/scripts/check_install.sh checks both ways).
+function(cvtmesh_public_headers)
+  foreach(header ${ARGN})
+    get_filename_component(dir ${header} DIRECTORY)
+    install(FILES include/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir} COMPONENT development)
+  endforeach()
 endfunction()

@@ -21,6 +21,18 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/descent.cpp
   src/metric_lloyd.cpp
   src/solver.cpp)
+cvtmesh_public_headers(
+  cvtmesh/engine/box_tree.hpp
+  cvtmesh/engine/cell_energy.hpp
+  cvtmesh/engine/convex_cell.hpp
+  cvtmesh/engine/convex_function.hpp
+  cvtmesh/engine/delaunay.hpp
+  cvtmesh/engine/domain.hpp
+  cvtmesh/engine/error.hpp
+  cvtmesh/engine/field.hpp
+  cvtmesh/engine/geometry.hpp
+  cvtmesh/engine/region.hpp
+  cvtmesh/engine/solver.hpp)
 target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
 # CGAL only where the Delaunay and regular triangulations and the profiles of
 # the built-in volumes of revolution are built.

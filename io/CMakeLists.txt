@@ -10,6 +10,7 @@ cvtmesh_module_library(cvtmesh_io io
   src/polymesh_io.cpp
   src/vtu_writer.cpp
   src/openfoam_writer.cpp)
+cvtmesh_public_headers(cvtmesh/io/domain_io.hpp cvtmesh/io/vtu_writer.hpp)
 target_link_libraries(cvtmesh_io PUBLIC cvtmesh_postprocess cvtmesh_engine)
 # zlib compresses binary VTU output and inflates compressed VTU input.
 if(ZLIB_FOUND)

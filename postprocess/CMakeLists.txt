@@ -8,4 +8,11 @@ cvtmesh_module_library(cvtmesh_postprocess postprocess
   src/clean_mesh.cpp
   src/quality.cpp
   src/ovt_quality.cpp)
+cvtmesh_public_headers(
+  cvtmesh/postprocess/build_mesh.hpp
+  cvtmesh/postprocess/cell_array.hpp
+  cvtmesh/postprocess/clean_mesh.hpp
+  cvtmesh/postprocess/ovt_quality.hpp
+  cvtmesh/postprocess/polymesh.hpp
+  cvtmesh/postprocess/quality.hpp)
 target_link_libraries(cvtmesh_postprocess PUBLIC cvtmesh_engine PRIVATE CGAL::CGAL)
