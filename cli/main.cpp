@@ -78,6 +78,7 @@ struct RunArgs {
   bool ascii = false;
   bool memory_check = true;
   bool quality = true;
+  bool write_invalid = false;
   double time_limit = 0;
   int depth = 8, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
@@ -195,14 +196,22 @@ int run(RunArgs a, const CLI::App& cmd) {
   stop_on_interrupt();
   const Result res = function ? mesh(domain, *function, opt) : mesh(domain, field, opt);
   if (!a.quiet && terminal) std::fputc('\n', stderr);
-  if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data, a.ascii ? VtuEncoding::Ascii : VtuEncoding::Binary);
-  if (!a.openfoam.empty()) write_openfoam(a.openfoam, res.mesh, a.openfoam_binary);
+  const Report& r = res.report;
+  // An invalid mesh is never written as a result: the report and the seeds
+  // are (they reproduce the case), the mesh files only when asked for.
+  if (!r.valid)
+    std::fprintf(stderr, "cvtmesh: error: the mesh is not valid (%s); %s\n",
+                 r.problems.empty() ? "its volume differs from the VOI's" : r.problems.front().c_str(),
+                 a.write_invalid ? "written as asked (--write-invalid)" : "no mesh written");
+  if (r.valid || a.write_invalid) {
+    if (!a.out.empty()) write_vtu(a.out, res.mesh, res.cell_data, a.ascii ? VtuEncoding::Ascii : VtuEncoding::Binary);
+    if (!a.openfoam.empty()) write_openfoam(a.openfoam, res.mesh, a.openfoam_binary);
+    if (!a.dual_out.empty())
+      write_tetrahedra_vtu(a.dual_out, res.seeds, res.dual_tetrahedra, {},
+                           a.ascii ? VtuEncoding::Ascii : VtuEncoding::Binary);
+  }
   if (!a.report.empty()) write_text(a.report, report_json(res.report));
   if (!a.seeds_out.empty()) write_points(a.seeds_out, res.seeds);
-  if (!a.dual_out.empty() && res.report.valid)
-    write_tetrahedra_vtu(a.dual_out, res.seeds, res.dual_tetrahedra, {},
-                         a.ascii ? VtuEncoding::Ascii : VtuEncoding::Binary);
-  const Report& r = res.report;
   std::printf("%s: %d cells, energy %.17g, volume %.17g of %.17g, %s, %s, %.2f s\n", to_string(r.method), r.cells,
               r.energy, r.cells_volume, r.domain_volume, r.valid ? "valid" : "INVALID", to_string(r.status),
               r.wall_seconds);
@@ -384,6 +393,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--out", ra.out, "the mesh (VTU, binary and zlib-compressed); empty to skip")->capture_default_str();
   run_cmd->add_flag("--ascii", ra.ascii, "write the VTU's arrays as text instead of binary");
+  run_cmd->add_flag("--write-invalid", ra.write_invalid,
+                    "write the mesh files even if the mesh is not valid, for inspection (the exit status is still 1)");
   run_cmd->add_flag("!--no-memory-check", ra.memory_check,
                     "run even if the estimated peak memory exceeds the memory available");
   run_cmd->add_flag("!--no-quality", ra.quality,

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <random>
 
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/energy.hpp"
@@ -28,6 +29,18 @@ namespace {
 double shape_ratio(const Mat3& covariance) {
   const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(covariance).eigenvalues();
   return ev.minCoeff() > 0 ? std::sqrt(ev.maxCoeff() / ev.minCoeff()) : INFINITY;
+}
+
+// The seeds moved by at most `amplitude` times the mean cell size, each
+// coordinate uniformly (a generator of its own, seeded by the run's seed: the
+// same seeds for any thread count).
+std::vector<Vec3> perturbed(const std::vector<Vec3>& seeds, double amplitude, double volume, std::uint64_t seed) {
+  const double h = amplitude * std::cbrt(volume / static_cast<double>(std::max<std::size_t>(1, seeds.size())));
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  std::vector<Vec3> out = seeds;
+  for (Vec3& x : out)
+    for (int k = 0; k < 3; ++k) x[k] += h * (2 * std::ldexp(static_cast<double>(rng() >> 11), -53) - 1);
+  return out;
 }
 
 // The model with the density multiplied by a falloff's factor (the falloff
@@ -203,10 +216,27 @@ Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field&
     out.seeds = hierarchical_seeds(domain, sizes, model, with_falloff, timed, out.report);
   }
   const std::unique_ptr<CellEnergy> final_energy = model.at(options.solver.p, Derivatives::Total, Moments::Second);
-  const Evaluation ev = evaluate(region, *final_energy, out.seeds);
-  out.mesh = build_mesh(region, out.seeds, options.boundary, final_energy->power_sites(out.seeds));
-  out.report.cleaning = clean_mesh(out.mesh, options.clean);
-  const MeshCheck check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);
+  Evaluation ev;
+  MeshCheck check;
+  auto build = [&] {
+    ev = evaluate(region, *final_energy, out.seeds);
+    out.mesh = build_mesh(region, out.seeds, options.boundary, final_energy->power_sites(out.seeds));
+    out.report.cleaning = clean_mesh(out.mesh, options.clean);
+    check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);
+  };
+  build();
+  // Seeds in degenerate position (an optimised lattice: five or more seeds
+  // equidistant from a point, up to amounts between rounding and the naming
+  // tolerance of build_mesh) can give cells whose faces do not close up. As
+  // the symbolic perturbations of Delaunay codes do, the seeds are then moved
+  // off the degeneracy, by far less than a cell (1e-7 of one, then 1e-5), and
+  // the mesh is that of the moved seeds; the report gives the amplitude.
+  for (const double amplitude : {1e-7, 1e-5}) {
+    if (check.valid) break;
+    out.seeds = perturbed(out.seeds, amplitude, domain.volume(), options.random_seed);
+    out.report.seed_perturbation = amplitude;
+    build();
+  }
 
   const int cells = out.mesh.cell_count();
   std::vector<double> ratio(cells);
@@ -241,6 +271,7 @@ Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field&
   r.merged_boundary_faces = out.mesh.merged_boundary_faces;
   r.merge_volume = out.mesh.merge_volume;
   r.valid = check.valid;
+  r.problems = check.problems;
   r.iterations = solved.iterations + r.leaf_iterations + r.merge_iterations + r.polish_iterations;
   r.evaluations = solved.evaluations + r.leaf_evaluations + r.merge_evaluations + r.polish_evaluations + 1;
   if (whole_voi) {

@@ -23,6 +23,8 @@ std::string report_json(const Report& r) {
   j["domain_volume"] = r.domain_volume;
   j["cells_volume"] = r.cells_volume;
   j["valid"] = r.valid;
+  j["problems"] = r.problems;
+  j["seed_perturbation"] = r.seed_perturbation;
   j["wall_seconds"] = r.wall_seconds;
   j["iterations"] = r.iterations;
   j["evaluations"] = r.evaluations;

@@ -57,16 +57,26 @@ TEST_CASE("seeds on a cubic lattice give a valid mesh: a vertex where eight cell
   for (bool corners : {false, true}) {
     INFO((corners ? "grid nodes, some on the boundary" : "cell centres"));
     Options opt = from_seeds(lattice(corners ? 8 : 10, corners));
-    // As given and, for the centred lattice (a CVT of the cube already), after
-    // optimisation. (The node lattice optimised moves to a lattice shifted by
-    // rounding-sized amounts, whose Voronoi edges split into faces 1e-13 wide;
-    // that mesh is still reported INVALID: see the README.)
-    for (int iterations : corners ? std::vector<int>{0} : std::vector<int>{0, 20}) {
+    // As given and after optimisation: the centred lattice is a CVT of the
+    // cube already, the node lattice moves to the centred 8^3 lattice, with
+    // residual offsets far below a cell but above rounding, where five or more
+    // seeds are nearly equidistant from a point. That mesh has open cells; the
+    // pipeline moves the seeds off the degeneracy (by 1e-7 of a cell) and
+    // meshes those.
+    for (int iterations : {0, 20}) {
+      INFO(iterations << " iterations");
       opt.solver.max_iterations = iterations;
       opt.solver.lloyd_iterations = iterations;
       const Result r = mesh(box, iso, opt);
       check_valid(r, box, corners ? 512 : 1000);
-      CHECK(r.mesh.points.size() < 2 * r.report.cells * 8u);
+      CHECK(r.report.problems.empty());
+      if (iterations == 0 || !corners) {
+        CHECK(r.report.seed_perturbation == 0);
+        CHECK(r.mesh.points.size() < 2 * r.report.cells * 8u);
+      } else {
+        CHECK(r.report.seed_perturbation == 1e-7);
+        CHECK(r.report.energy == Approx(512 * 3 * std::pow(0.125, 5) / 12).epsilon(1e-8));
+      }
     }
   }
   // The centred 10^3 lattice is the CVT: its cells are the grid's cubes.

@@ -141,6 +141,10 @@ struct Report {
   int merged_boundary_faces = 0;
   double merge_volume = 0;  ///< cells_volume - domain_volume caused by those merges
   bool valid = false;  ///< the mesh tiles the VOI and every cell is closed
+  std::vector<std::string> problems;  ///< an invalid mesh: the first few faults found
+  /// The seeds were moved by this fraction of a cell size, because those
+  /// optimised were in a degenerate position whose mesh was not valid (0: not moved).
+  double seed_perturbation = 0;
   double wall_seconds = 0;
   int iterations = 0, evaluations = 0;  ///< hierarchical: summed over leaves and merges
   /// Hierarchical: converged when every leaf and merge converged, else the
