@@ -225,9 +225,9 @@ Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field&
     check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);
   };
   build();
-  // Seeds in degenerate position (an optimised lattice: five or more seeds
-  // equidistant from a point, up to amounts between rounding and the naming
-  // tolerance of build_mesh) can give cells whose faces do not close up. As
+  // Seeds in degenerate position (as an optimised lattice leaves them: five or
+  // more seeds nearly equidistant from a point, some coordinates equal by
+  // symmetry) can give cells whose faces do not close up. As
   // the symbolic perturbations of Delaunay codes do, the seeds are then moved
   // off the degeneracy, by far less than a cell (1e-7 of one, then 1e-5), and
   // the mesh is that of the moved seeds; the report gives the amplitude.
