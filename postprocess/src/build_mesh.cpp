@@ -330,7 +330,11 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
       if (fresh) {
         out.key.push_back(key);
         out.position.push_back(piece.vertex(v));
-        interior.push_back(inner);
+        // On an inner VOI face, a vertex with three seeds in its name is where
+        // an edge of the cell crosses that face: a point of an edge, dropped
+        // from the loops. With four or more it is a corner of the cell (a
+        // Voronoi vertex on the face, or crossings merged by one name) and stays.
+        interior.push_back(inner && named.size() <= 3);
       }
       id[v] = it->second;
     }

@@ -266,36 +266,25 @@ TEST_CASE("check finds non-conforming, wrongly oriented and open meshes and exit
   CHECK(run("check /nonexistent.vtu").code == 2);
 }
 
-TEST_CASE("an invalid mesh is not written as a result: exit 1, the fault named, report and seeds kept") {
-  // Seeds on a 14 x 14 x 4 lattice over the torus's bounding box, not
-  // optimised: lattice planes graze the VOI's tetrahedra, and two cells are
-  // left open (a known limit, see the README).
+TEST_CASE("seeds on a lattice over the torus's bounding box give a valid mesh, from seeds moved off the degeneracy") {
+  // A 14 x 14 x 4 lattice, not optimised: lattice planes graze the VOI's
+  // tetrahedra, and a face that tapers to a Voronoi vertex on a VOI face lost
+  // its corner (two cells open) until such vertices were kept (build_mesh).
   std::ostringstream lattice;
   for (int i = 0; i < 14; ++i)
     for (int j = 0; j < 14; ++j)
       for (int k = 0; k < 4; ++k)
         lattice << -1.4 + 2.8 * i / 13 << ' ' << -1.4 + 2.8 * j / 13 << ' ' << -0.4 + 0.8 * k / 3 << '\n';
   const std::string seeds = write_file("torus_lattice.txt", lattice.str());
-  const std::string mesh = scratch("invalid.vtu"), foam = scratch("invalid_foam"), report = scratch("invalid.json"),
-                    out_seeds = scratch("invalid_seeds.txt");
-  const std::string args = "run --quiet --domain torus --seeds 784 --seeds-in " + seeds +
-                           " --max-iter 0 --lloyd-iter 0 --out " + mesh + " --report " + report;
-  const Outcome o = run(args + " --openfoam " + foam + " --seeds-out " + out_seeds);
+  const std::string mesh = scratch("torus_lattice.vtu"), report = scratch("torus_lattice.json");
+  const Outcome o = run("run --quiet --domain torus --seeds 784 --seeds-in " + seeds +
+                        " --max-iter 0 --lloyd-iter 0 --out " + mesh + " --report " + report);
   INFO(o.err);
-  CHECK(o.code == 1);
-  CHECK(o.err.find("the mesh is not valid (cell ") != std::string::npos);
-  CHECK(o.err.find("is not closed); no mesh written") != std::string::npos);
-  CHECK_FALSE(exists(mesh));
-  CHECK_FALSE(exists(foam + "/constant/polyMesh/faces"));
-  CHECK(slurp(report).find("\"valid\": false") != std::string::npos);
-  CHECK(slurp(report).find("is not closed") != std::string::npos);
-  CHECK(exists(out_seeds));
-  // For inspection only when asked, still with exit 1.
-  const Outcome kept = run(args + " --write-invalid");
-  CHECK(kept.code == 1);
-  CHECK(kept.err.find("written as asked (--write-invalid)") != std::string::npos);
-  CHECK(exists(mesh));
-  CHECK(run("check " + mesh).code == 1);
+  CHECK(o.code == 0);
+  CHECK(o.err.empty());
+  CHECK(slurp(report).find("\"valid\": true") != std::string::npos);
+  CHECK(slurp(report).find("\"seed_perturbation\": 0.0,") == std::string::npos);
+  CHECK(run("check " + mesh + " --volume 3.0689409793421611").code == 0);
 }
 
 TEST_CASE("a run that cannot fit in memory is refused up front with its estimate") {
