@@ -9,6 +9,12 @@ const std::vector<Case>& cases() {
   static const std::vector<Case> all = {
       {"test1", "box:-1,-1,-1,1,1,1", "levy", 3000, 6, "Test 1: Levy's density in [-1,1]^3, radial anisotropy"},
       {"test2", "sphere-hole", "cylinder", 5000, 4, "Test 2: drilled sphere, density and aspect ratio from the axis"},
+      // The paper's geological model is not public: the strata stand in, with
+      // "a quadratic density" towards the centre (a well) and "a radial
+      // anisotropy, turned towards the center"; "each region is generated
+      // using our method with N = 10,000 seeds".
+      {"test3", "strata", "well", 10000, 4, "Test 3: three strata meshed region by region, a well at the centre",
+       true},
       {"test5-radial", "cube20", "radial", 10000, 4, "Test 5: refined box, radial anisotropy"},
       {"test5-constant", "cube20", "constant", 10000, 4, "Test 5: refined box, constant anisotropy (ratio 2)"},
       {"test5-periodic", "cube20", "periodic", 10000, 4, "Test 5: refined box, rotated periodic density"},

@@ -12,6 +12,7 @@ struct Case {
   int seeds;
   int p;
   std::string what;
+  bool by_region = false;  ///< seeds is per region: each region meshed on its own (--seeds-per-region)
 };
 
 /// Every preset, in the order --help lists them.

@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
+#include <sstream>
 
 #include "cases.hpp"
 #include "cvtmesh/cvtmesh.hpp"
@@ -20,6 +22,7 @@
 #include "cvtmesh/engine/levy_liu.hpp"
 #include "cvtmesh/engine/ovt.hpp"
 #include "cvtmesh/engine/parallel.hpp"
+#include "cvtmesh/engine/subdomain.hpp"
 #include "cvtmesh/io/atomic_file.hpp"
 #include "cvtmesh/io/openfoam_writer.hpp"
 #include "cvtmesh/io/polymesh_io.hpp"
@@ -67,6 +70,7 @@ struct RunArgs {
   double sizing = 0;
   int refine_to = 0;
   std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches, dual_out;
+  std::string seeds_per_region;
   int seeds = 1000, p = 2, threads = 0, max_iter = SolverOptions{}.max_iterations,
       lloyd_iter = SolverOptions{}.lloyd_iterations;
   std::uint64_t seed = 1;
@@ -120,6 +124,55 @@ void write_text(const std::string& path, const std::string& text) {
   f.commit();
 }
 
+// --seeds-per-region: one count for every region ("N"), one per region in
+// ascending order of id ("N1,N2,..."), or by id ("ID:N,ID:N,...").
+std::map<int, int> parse_region_seeds(const std::string& spec, const Domain& domain) {
+  auto fail = [&](const std::string& why) { throw InputError("--seeds-per-region '" + spec + "': " + why); };
+  auto count = [&](const std::string& s) {
+    std::size_t used = 0;
+    long long n = 0;
+    try {
+      n = std::stoll(s, &used);
+    } catch (const std::exception&) {
+      fail("'" + s + "' is not a number of seeds");
+    }
+    if (used != s.size() || n < 1 || n > 50000000) fail("'" + s + "' is not a number of seeds in 1..50,000,000");
+    return static_cast<int>(n);
+  };
+  const std::vector<int> ids = region_ids(domain);
+  std::vector<std::string> items;
+  std::stringstream ss(spec);
+  for (std::string item; std::getline(ss, item, ',');) items.push_back(item);
+  if (spec.empty() || spec.back() == ',') fail("empty item");
+  std::map<int, int> out;
+  if (items.size() == 1 && items[0].find(':') == std::string::npos) {
+    for (int id : ids) out[id] = count(items[0]);
+    return out;
+  }
+  const bool by_id = items[0].find(':') != std::string::npos;
+  if (!by_id && items.size() != ids.size())
+    fail(std::to_string(items.size()) + " counts for the " + std::to_string(ids.size()) + " regions of the domain");
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const std::size_t colon = items[k].find(':');
+    if ((colon != std::string::npos) != by_id) fail("give every count with its region id, or none");
+    if (!by_id) {
+      out[ids[k]] = count(items[k]);
+      continue;
+    }
+    const std::string id = items[k].substr(0, colon);
+    std::size_t used = 0;
+    int region = 0;
+    try {
+      region = std::stoi(id, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (id.empty() || used != id.size()) fail("'" + id + "' is not a region id");
+    if (!out.emplace(region, count(items[k].substr(colon + 1))).second) fail("region " + id + " given twice");
+  }
+  return out;
+}
+
 int run(RunArgs a, const CLI::App& cmd) {
   if (!a.case_name.empty()) {
     const cli::Case& c = cli::find_case(a.case_name);
@@ -127,6 +180,7 @@ int run(RunArgs a, const CLI::App& cmd) {
     if (cmd.count("--field") == 0) a.field = c.field;
     if (cmd.count("--seeds") == 0) a.seeds = c.seeds;
     if (cmd.count("--p") == 0) a.p = c.p;
+    if (c.by_region && cmd.count("--seeds-per-region") == 0) a.seeds_per_region = std::to_string(a.seeds);
   }
   if (a.descent != "lbfgs" && a.descent != "steepest")
     throw InputError("--descent must be lbfgs or steepest (got '" + a.descent + "')");
@@ -151,6 +205,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.ovt.max_seeds = a.refine_to;
   opt.method = parse_method(a.method);
   opt.seeds = a.seeds;
+  if (!a.seeds_per_region.empty()) opt.region_seeds = parse_region_seeds(a.seeds_per_region, domain);
   opt.threads = a.threads;
   opt.random_seed = a.seed;
   if (!a.seeds_in.empty()) {
@@ -310,15 +365,15 @@ int main(int argc, char** argv) {
   std::string case_help = "a preset of the paper's cases:";
   for (const auto& c : cvtmesh::cli::cases())
     case_help += "\n  " + c.name + " (" + c.domain + ", " + c.field + ", N=" + std::to_string(c.seeds) +
-                 ", p=" + std::to_string(c.p) + "): " + c.what;
+                 (c.by_region ? " per region" : "") + ", p=" + std::to_string(c.p) + "): " + c.what;
   run_cmd->add_option("--case", ra.case_name, case_help);
   run_cmd->add_option("--domain", ra.domain,
-                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere | sphere-hole | cube20 | a tetrahedral mesh "
+                      "box[:x0,y0,z0,x1,y1,z1] | torus[:R,r] | sphere | sphere-hole | cube20 | strata[:n] | a tetrahedral mesh "
                       "(.node/.ele, .mesh, .msh, .vtu, .vtk) | a closed surface (.stl, .off, .obj)")
       ->capture_default_str();
   run_cmd->add_option("--tetgen", ra.tetgen, "TetGen switches for a surface domain (quality: q, volume bound: a)")
       ->capture_default_str();
-  run_cmd->add_option("--field", ra.field, "iso | constant | radial[:cx,cy,cz] | levy | cylinder | periodic | periodic-radial")
+  run_cmd->add_option("--field", ra.field, "iso | constant | radial[:cx,cy,cz] | well[:cx,cy,cz] | levy | cylinder | periodic | periodic-radial")
       ->capture_default_str();
   run_cmd->add_option("--energy", ra.energy,
                       "lp-cvt (cells follow --field) | ovt (Optimal Voronoi Tessellation: power cells follow the "
@@ -335,6 +390,9 @@ int main(int argc, char** argv) {
                       "ovt: the dual triangulation of the seeds (the regular triangulation's connectivity) as a "
                       "tetrahedral VTU");
   run_cmd->add_option("--seeds", ra.seeds, "number of seeds N")->capture_default_str();
+  run_cmd->add_option("--seeds-per-region", ra.seeds_per_region,
+                      "mesh each region of the domain on its own, with conforming interfaces (Test 3): N for "
+                      "every region, N1,N2,... in ascending order of region id, or ID:N,ID:N,...");
   run_cmd->add_option("--p", ra.p, "the power p of the Lp energy, even >= 2")->capture_default_str();
   run_cmd->add_option("--method", ra.method, "exact | hierarchical | levy-liu (the exact method on the baseline energy of Levy and Liu, M constant per VOI tetrahedron)")->capture_default_str();
   run_cmd->add_option("--depth", ra.depth, "hierarchical: kd-tree levels at most, as the paper counts them: 1 is a single leaf (the exact method on the bounding box, clipped once), d allows up to 2^(d-1) leaves")->capture_default_str();

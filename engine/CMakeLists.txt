@@ -4,6 +4,7 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/cubature.cpp
   src/box_tree.cpp
   src/domain.cpp
+  src/subdomain.cpp
   src/profile_mesh.cpp
   src/revolution.cpp
   src/builtin_domains.cpp
@@ -32,7 +33,8 @@ cvtmesh_public_headers(
   cvtmesh/engine/field.hpp
   cvtmesh/engine/geometry.hpp
   cvtmesh/engine/region.hpp
-  cvtmesh/engine/solver.hpp)
+  cvtmesh/engine/solver.hpp
+  cvtmesh/engine/subdomain.hpp)
 target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
 # CGAL only where the Delaunay and regular triangulations and the profiles of
 # the built-in volumes of revolution are built.

@@ -20,6 +20,7 @@ cvtmesh_test(test_engine
   engine/test_convex_cell.cpp
   engine/test_cubature.cpp
   engine/test_domain.cpp
+  engine/test_subdomain.cpp
   engine/test_rvd.cpp
   engine/test_energy.cpp
   engine/test_levy_liu.cpp
@@ -32,10 +33,11 @@ cvtmesh_test(test_io io/test_readers.cpp io/test_polymesh_io.cpp)
 if(CVTMESH_WITH_TETGEN)
   target_compile_definitions(test_io PRIVATE CVTMESH_WITH_TETGEN)
 endif()
-cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp postprocess/test_boundary_merge.cpp)
+cvtmesh_test(test_postprocess postprocess/test_mesh.cpp postprocess/test_quality.cpp postprocess/test_boundary_merge.cpp
+  postprocess/test_regions.cpp)
 
 set(CVTMESH_TEST_LIBS cvtmesh_api)
-cvtmesh_test(test_api api/test_regression.cpp api/test_degenerate.cpp api/test_ovt.cpp)
+cvtmesh_test(test_api api/test_regression.cpp api/test_degenerate.cpp api/test_ovt.cpp api/test_regions.cpp)
 
 set(CVTMESH_TEST_LIBS "")
 cvtmesh_test(test_cli cli/test_cli.cpp)
@@ -94,6 +96,14 @@ add_test(NAME quality_matches_checkMesh_welded
                  ${CMAKE_CURRENT_BINARY_DIR}/quality_torus_welded --domain torus --field radial --p 4 --seeds 400
                  --max-iter 10 --lloyd-iter 10 --sliver-face 0.005 --tiny-edge 0.02)
 set_tests_properties(quality_matches_checkMesh quality_matches_checkMesh_welded PROPERTIES TIMEOUT 300)
+
+# Test 3: the strata meshed region by region pass checkMesh (conforming
+# interfaces, one cellZone per region).
+add_test(NAME checkMesh_test3_strata
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam.sh $<TARGET_FILE:cvtmesh>
+                 ${CMAKE_CURRENT_BINARY_DIR}/foam_test3 --case test3 --domain strata:3 --seeds-per-region 200
+                 --max-iter 10 --lloyd-iter 10)
+set_tests_properties(checkMesh_test3_strata PROPERTIES TIMEOUT 600)
 
 # Named Gmsh surfaces become OpenFOAM patches; the binary case passes checkMesh.
 add_test(NAME checkMesh_patches_binary

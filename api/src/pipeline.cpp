@@ -11,6 +11,7 @@
 #include "cvtmesh/engine/ovt.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/sampling.hpp"
+#include "cvtmesh/engine/subdomain.hpp"
 #include "cvtmesh/kdtree/vegas.hpp"
 #include "cvtmesh/merge/boundary_polish.hpp"
 #include "cvtmesh/merge/density_falloff.hpp"
@@ -155,6 +156,16 @@ void Options::validate() const {
   if (!(time_limit >= 0) || !std::isfinite(time_limit)) throw InputError("the time limit must be >= 0 seconds");
   for (const Vec3& s : initial_seeds)
     if (!s.allFinite()) throw InputError("initial seeds must be finite");
+  long long in_regions = 0;
+  for (const auto& [region, n] : region_seeds) {
+    if (n < 1)
+      throw InputError("seeds per region: region " + std::to_string(region) + " needs at least 1 seed (got " +
+                       std::to_string(n) + ")");
+    in_regions += n;
+  }
+  if (in_regions > 50000000) throw InputError("seeds per region: " + std::to_string(in_regions) + " seeds exceed 50,000,000");
+  if (!region_seeds.empty() && !initial_seeds.empty())
+    throw InputError("initial seeds cannot be combined with seeds per region");
   try {
     solver.validate();
   } catch (const std::invalid_argument& e) {
@@ -180,15 +191,51 @@ Statistics Statistics::of(const std::vector<double>& v) {
 
 namespace {
 
+// One solve of the pipeline: the whole VOI, or one region of it (Test 3).
+struct Part {
+  const Domain* domain = nullptr;
+  const EnergyModel* model = nullptr;
+  int seeds = 0;
+};
+
+// Adds a part's hierarchical report to the run's.
+void add_hierarchical(Report& into, const Report& part) {
+  into.removed_seeds += part.removed_seeds;
+  into.bounding_box_seeds += part.bounding_box_seeds;
+  into.leaves += part.leaves;
+  into.merges += part.merges;
+  into.junction_seeds += part.junction_seeds;
+  into.leaf_iterations += part.leaf_iterations;
+  into.leaf_evaluations += part.leaf_evaluations;
+  into.merge_iterations += part.merge_iterations;
+  into.merge_evaluations += part.merge_evaluations;
+  into.polish_seeds += part.polish_seeds;
+  into.polish_iterations += part.polish_iterations;
+  into.polish_evaluations += part.polish_evaluations;
+  if (into.polish_status == Termination::Converged) into.polish_status = part.polish_status;
+  if (into.status == Termination::Converged) into.status = part.status;
+  auto add = [](auto& tally, const auto& more) {
+    for (const auto& [name, n] : more) {
+      auto it = std::find_if(tally.begin(), tally.end(), [&](const auto& x) { return x.first == name; });
+      if (it == tally.end()) tally.emplace_back(name, n);
+      else it->second += n;
+    }
+  };
+  add(into.leaf_status, part.leaf_status);
+  add(into.merge_status, part.merge_status);
+  add(into.stage_seconds, part.stage_seconds);
+}
+
 // The pipeline for one energy model: the seeds optimised by the method, the
 // mesh of the model's diagram, the report. `sizes`: the Lp field whose
 // density the first seeds are drawn from and whose seed density the
-// hierarchy shares out (the field itself, or OVT's size_field).
-Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field& sizes, const WithFalloff& with_falloff,
-                    const Options& options) {
+// hierarchy shares out (the field itself, or OVT's size_field). `regions`:
+// the VOI's regions, one part each, meshed region by region (else null, and
+// one part: the whole VOI).
+Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const std::vector<SubDomain>* regions,
+                    const Field& sizes, const WithFalloff& with_falloff, const Options& options) {
   const ThreadLimit limit(options.threads);
   const auto start = std::chrono::steady_clock::now();
-  const Region region = Region::voi(domain);
   Options timed = options;
   const bool whole_voi = options.method != Method::Hierarchical;  // one solve over the VOI
   if (options.on_progress && whole_voi)
@@ -206,21 +253,68 @@ Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field&
 
   Result out;
   SolveResult solved;
-  if (whole_voi) {
-    std::vector<Vec3> seeds = options.initial_seeds.empty()
-                                  ? sample_seeds(domain, sizes, options.seeds, options.random_seed)
-                                  : options.initial_seeds;
-    solved = optimise(std::move(seeds), region, model, timed.solver);
-    out.seeds = std::move(solved.seeds);
-  } else {
-    out.seeds = hierarchical_seeds(domain, sizes, model, with_falloff, timed, out.report);
+  std::vector<int> seed_part;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const Part& part = parts[k];
+    Options po = timed;
+    po.seeds = part.seeds;
+    po.random_seed = options.random_seed + k;  // the whole VOI: the run's own seed
+    const double offset = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<Vec3> seeds;
+    if (whole_voi) {
+      std::vector<Vec3> first = options.initial_seeds.empty()
+                                    ? sample_seeds(*part.domain, sizes, part.seeds, po.random_seed)
+                                    : options.initial_seeds;
+      SolveResult s = optimise(std::move(first), Region::voi(*part.domain), *part.model, po.solver);
+      seeds = std::move(s.seeds);
+      for (IterationRecord& h : s.history) h.seconds += offset, solved.history.push_back(h);
+      solved.stages.insert(solved.stages.end(), s.stages.begin(), s.stages.end());
+      solved.iterations += s.iterations;
+      solved.evaluations += s.evaluations;
+      if (solved.status == Termination::Converged) solved.status = s.status;
+      if (regions) out.report.regions.push_back({(*regions)[k].region, part.seeds, 0, s.iterations, 0, s.status});
+    } else {
+      Report pr;
+      seeds = hierarchical_seeds(*part.domain, sizes, *part.model, with_falloff, po, pr);
+      if (regions) {
+        out.report.regions.push_back({(*regions)[k].region, static_cast<int>(seeds.size()), 0,
+                                      pr.leaf_iterations + pr.merge_iterations + pr.polish_iterations, 0, pr.status});
+        add_hierarchical(out.report, pr);
+      } else {
+        out.report = std::move(pr);
+      }
+    }
+    out.seeds.insert(out.seeds.end(), seeds.begin(), seeds.end());
+    seed_part.insert(seed_part.end(), seeds.size(), static_cast<int>(k));
   }
-  const std::unique_ptr<CellEnergy> final_energy = model.at(options.solver.p, Derivatives::Total, Moments::Second);
+  std::vector<std::unique_ptr<CellEnergy>> final_energy;
+  for (const Part& part : parts) final_energy.push_back(part.model->at(options.solver.p, Derivatives::Total, Moments::Second));
   Evaluation ev;
   MeshCheck check;
   auto build = [&] {
-    ev = evaluate(region, *final_energy, out.seeds);
-    out.mesh = build_mesh(region, out.seeds, options.boundary, final_energy->power_sites(out.seeds));
+    if (!regions) {
+      const Region region = Region::voi(domain);
+      ev = evaluate(region, *final_energy[0], out.seeds);
+      out.mesh = build_mesh(region, out.seeds, options.boundary, final_energy[0]->power_sites(out.seeds));
+    } else {
+      // The energy is the sum of the regions' energies.
+      ev = Evaluation{};
+      ev.gradient.resize(out.seeds.size());
+      ev.cell.resize(out.seeds.size());
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        std::vector<int> ids;
+        std::vector<Vec3> local;
+        for (std::size_t i = 0; i < out.seeds.size(); ++i)
+          if (seed_part[i] == static_cast<int>(k)) ids.push_back(static_cast<int>(i)), local.push_back(out.seeds[i]);
+        const Evaluation e = evaluate(Region::voi(*parts[k].domain), *final_energy[k], local);
+        ev.energy += e.energy;
+        out.report.regions[k].energy = e.energy;
+        for (std::size_t j = 0; j < ids.size(); ++j) ev.gradient[ids[j]] = e.gradient[j], ev.cell[ids[j]] = e.cell[j];
+      }
+      out.mesh = build_mesh_by_region(*regions, out.seeds, seed_part, options.boundary);
+      for (RegionSummary& r : out.report.regions) r.cells = 0;
+      for (int c = 0; c < out.mesh.cell_count(); ++c) ++out.report.regions[seed_part[out.mesh.cell_seed[c]]].cells;
+    }
     out.report.cleaning = clean_mesh(out.mesh, options.clean);
     check = check_mesh(out.mesh, domain.volume() + out.mesh.merge_volume);
   };
@@ -259,7 +353,7 @@ Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field&
 
   Report& r = out.report;
   r.method = options.method;
-  r.energy_model = model.name();
+  r.energy_model = parts[0].model->name();
   r.domain = domain.source();
   r.seeds = static_cast<int>(out.seeds.size());
   r.cells = cells;
@@ -270,6 +364,7 @@ Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field&
   r.cells_volume = check.total_volume;
   r.merged_boundary_faces = out.mesh.merged_boundary_faces;
   r.merge_volume = out.mesh.merge_volume;
+  r.merged_interface_faces = out.mesh.merged_interface_faces;
   r.valid = check.valid;
   r.problems = check.problems;
   r.iterations = solved.iterations + r.leaf_iterations + r.merge_iterations + r.polish_iterations;
@@ -288,23 +383,59 @@ Result run_pipeline(const Domain& domain, const EnergyModel& model, const Field&
   return out;
 }
 
+// The VOI's regions for Options::region_seeds, each with a seed count.
+std::vector<SubDomain> region_parts(const Domain& domain, const Options& options) {
+  const std::vector<int> ids = region_ids(domain);
+  for (const auto& [region, n] : options.region_seeds)
+    if (!std::binary_search(ids.begin(), ids.end(), region))
+      throw InputError("seeds per region: the VOI has no region " + std::to_string(region));
+  std::vector<SubDomain> parts;
+  for (int region : ids) {
+    if (!options.region_seeds.count(region))
+      throw InputError("seeds per region: region " + std::to_string(region) + " of the VOI has no seed count");
+    parts.push_back(subdomain(domain, region));
+  }
+  return parts;
+}
+
 }  // namespace
 
 Result mesh(const Domain& domain, const Field& field, const Options& options) {
   options.validate();
-  check_memory(domain, options);
+  Options all = options;
+  if (!options.region_seeds.empty()) {
+    all.seeds = 0;
+    for (const auto& [region, n] : options.region_seeds) all.seeds += n;
+  }
+  check_memory(domain, all);
   validate_field(field, domain, options.solver.p);
-  const std::unique_ptr<EnergyModel> model = options.method == Method::LevyLiu
-                                                 ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, domain))
-                                                 : std::unique_ptr<EnergyModel>(new LpModel(field));
+  auto model_in = [&](const Domain& d) {
+    return options.method == Method::LevyLiu ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, d))
+                                             : std::unique_ptr<EnergyModel>(new LpModel(field));
+  };
   const WithFalloff with_falloff = [](const Field& falloff) { return std::make_unique<LpModel>(falloff); };
-  Result out = run_pipeline(domain, *model, field, with_falloff, options);
+  if (options.region_seeds.empty()) {
+    const std::unique_ptr<EnergyModel> model = model_in(domain);
+    Result out = run_pipeline(domain, {Part{&domain, model.get(), options.seeds}}, nullptr, field, with_falloff, options);
+    out.report.field = field.name();
+    return out;
+  }
+  const std::vector<SubDomain> regions = region_parts(domain, options);
+  std::vector<std::unique_ptr<EnergyModel>> models;
+  std::vector<Part> parts;
+  for (const SubDomain& r : regions) {
+    models.push_back(model_in(r.domain));
+    parts.push_back({&r.domain, models.back().get(), options.region_seeds.at(r.region)});
+  }
+  Result out = run_pipeline(domain, parts, &regions, field, with_falloff, options);
   out.report.field = field.name();
   return out;
 }
 
 Result mesh(const Domain& domain, const ConvexFunction& f, const Options& options) {
   options.validate();
+  if (!options.region_seeds.empty())
+    throw InputError("seeds per region run the lp-cvt energy and the levy-liu baseline, not the ovt energy");
   if (options.method == Method::LevyLiu)
     throw InputError("the levy-liu method is the baseline of the lp-cvt energy: the ovt energy runs with the exact "
                      "and hierarchical methods");
@@ -340,7 +471,7 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
     refinement = refine_ovt(refined.initial_seeds, domain, model, rho, options.ovt.max_seeds);
     refined.seeds = static_cast<int>(refined.initial_seeds.size());
   }
-  Result out = run_pipeline(domain, model, sizes, with_falloff, refined);
+  Result out = run_pipeline(domain, {Part{&domain, &model, refined.seeds}}, nullptr, sizes, with_falloff, refined);
   out.report.field = f.name();
   out.report.refinement_rounds = refinement.rounds;
   out.report.refinement_inserted = refinement.inserted;

@@ -34,6 +34,12 @@ std::string report_json(const Report& r) {
   for (const StageSummary& s : r.stages)
     j["stages"].push_back({{"stage", to_string(s.stage)}, {"p", s.p}, {"status", to_string(s.status)},
                            {"criterion", to_string(s.criterion)}, {"iterations", s.iterations}});
+  if (!r.regions.empty()) {
+    j["regions"] = nlohmann::json::array();
+    for (const RegionSummary& g : r.regions)
+      j["regions"].push_back({{"region", g.region}, {"seeds", g.seeds}, {"cells", g.cells}, {"energy", g.energy},
+                              {"iterations", g.iterations}, {"status", to_string(g.status)}});
+  }
   if (r.ovt_quality) {
     const OvtQuality& q = *r.ovt_quality;
     nlohmann::json o = {{"hessian_variation_within_gamma", q.hessian_variation_within},
@@ -68,7 +74,9 @@ std::string report_json(const Report& r) {
                    {"evaluations", r.polish_evaluations}, {"status", to_string(r.polish_status)}};
   }
   for (const QualityStat& q : r.quality) j["quality"][q.name] = {{"mean", q.mean}, {"min", q.min}, {"max", q.max}};
-  j["boundary_merge"] = {{"faces_merged", r.merged_boundary_faces}, {"volume_change", r.merge_volume}};
+  j["boundary_merge"] = {{"faces_merged", r.merged_boundary_faces},
+                         {"volume_change", r.merge_volume},
+                         {"interface_faces_merged", r.merged_interface_faces}};
   j["cleaning"] = {{"faces_welded", r.cleaning.faces_welded},
                    {"edges_welded", r.cleaning.edges_welded},
                    {"faces_removed", r.cleaning.faces_removed},

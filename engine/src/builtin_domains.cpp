@@ -112,6 +112,30 @@ Domain make_box(const Box& box, int tets) {
   return make_grid(box, cells_for(box.hi - box.lo, tets), "box");
 }
 
+// Horizons of the strata model: smooth, non-planar, apart everywhere
+// (s1 in [0.25, 0.39], s2 in [0.58, 0.74]).
+double lower_horizon(double x, double y) { return 0.32 + 0.07 * std::sin(M_PI * x / 2 + 0.3) * std::sin(M_PI * y / 2); }
+double upper_horizon(double x, double y) { return 0.66 + 0.08 * std::cos(M_PI * (x - y) / 2); }
+
+Domain make_strata(int cells) {
+  // The grid's thirds in z are mapped onto the layers between the horizons,
+  // linearly in z over each column: each layer is a whole number of cells
+  // thick, and every interface is made of the grid's faces.
+  const int layer = std::max(1, cells / 3), n_xy = std::max(2, 2 * cells);
+  const Domain grid = make_grid(Box{Vec3(0, 0, 0), Vec3(2, 2, 1)}, {n_xy, n_xy, 3 * layer}, "strata");
+  std::vector<Vec3> pts = grid.points();
+  for (Vec3& q : pts) {
+    const double s1 = lower_horizon(q.x(), q.y()), s2 = upper_horizon(q.x(), q.y()), t = q.z() * 3;
+    q.z() = t <= 1 ? t * s1 : t <= 2 ? s1 + (t - 1) * (s2 - s1) : s2 + (t - 2) * (1 - s2);
+  }
+  std::vector<int> region;
+  for (int t = 0; t < static_cast<int>(grid.tets().size()); ++t) {
+    const auto c = grid.tet_corners(t);
+    region.push_back(1 + static_cast<int>(std::floor((c[0] + c[1] + c[2] + c[3]).z() / 4 * 3)));
+  }
+  return Domain("strata", std::move(pts), grid.tets(), std::move(region));
+}
+
 Domain make_cube_grid(int n) { return make_grid(Box{Vec3(0, 0, 0), Vec3(1, 1, 1)}, {n, n, n}, "cube" + std::to_string(n)); }
 
 }  // namespace cvtmesh

@@ -27,12 +27,12 @@ constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 }  // namespace
 
 Domain::Domain(std::string source, std::vector<Vec3> points, std::vector<std::array<int, 4>> tets,
-               std::vector<int> region, const std::vector<SurfaceLabel>& surface_labels)
+               std::vector<int> region, const std::vector<SurfaceLabel>& surface_labels, bool convex_walls)
     : source_(std::move(source)), point_(std::move(points)), tet_(std::move(tets)),
       region_(std::move(region)) {
   validate_and_index();
   find_labels(surface_labels);
-  find_walls();
+  if (convex_walls) find_walls();
 }
 
 std::array<Vec3, 4> Domain::tet_corners(int t) const {

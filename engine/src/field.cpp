@@ -241,6 +241,16 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
     return Field::framed("radial", one, zero, [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); },
                          Vec3::Ones());
   }
+  if (name == "well") {
+    // Test 3: a "quadratic" density rising towards a well at c, 1.05 - d^2/L^2
+    // (L: half the box's diagonal, so 0.05 at its far corners), and the
+    // radial anisotropy turned towards c.
+    const Vec3 c = parse_point(spec, centre);
+    const double L2 = std::pow(domain.diagonal() / 2, 2);
+    return Field::framed("well", [c, L2](const Vec3& y) { return 1.05 - (y - c).squaredNorm() / L2; },
+                         [c, L2](const Vec3& y) -> Vec3 { return -2 * (y - c) / L2; },
+                         [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); }, Vec3::Ones());
+  }
   if (spec == "levy")
     // Test 1: density on [-1,1]^3 with facets oriented towards the origin.
     return Field::framed("levy", levy_density, levy_density_gradient,
@@ -298,7 +308,7 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
                  });
   }
   throw InputError("unknown field '" + spec +
-                   "' (expected iso, constant, radial[:cx,cy,cz], levy, cylinder, periodic, periodic-radial)");
+                   "' (expected iso, constant, radial[:cx,cy,cz], well[:cx,cy,cz], levy, cylinder, periodic, periodic-radial)");
 }
 
 }  // namespace

@@ -178,6 +178,12 @@ Domain load_domain(const std::string& spec, const std::string& surface_switches)
   if (spec == "sphere-hole") return make_sphere_hole();
   if (spec == "sphere") return make_sphere();
   if (spec == "cube20") return make_cube_grid(20);
+  if (name == "strata") {
+    const auto v = spec_numbers(spec, 1);
+    if (!v.empty() && !(v[0] >= 1 && v[0] <= 100 && v[0] == std::floor(v[0])))
+      throw InputError("domain '" + spec + "': the number of cells across the depth must be a whole number in 1..100");
+    return v.empty() ? make_strata() : make_strata(static_cast<int>(v[0]));
+  }
   if (has_extension(spec, ".node") || has_extension(spec, ".ele")) return read_tetgen(spec);
   if (has_extension(spec, ".mesh")) return read_medit(spec);
   if (has_extension(spec, ".msh")) return read_gmsh(spec);
@@ -185,7 +191,7 @@ Domain load_domain(const std::string& spec, const std::string& surface_switches)
   if (has_extension(spec, ".stl") || has_extension(spec, ".off") || has_extension(spec, ".obj"))
     return tetrahedralize_surface(spec, surface_switches);
   throw InputError("unknown domain '" + spec +
-                   "' (expected box[:x0,y0,z0,x1,y1,z1], torus[:R,r], sphere, sphere-hole, cube20, "
+                   "' (expected box[:x0,y0,z0,x1,y1,z1], torus[:R,r], sphere, sphere-hole, cube20, strata[:n], "
                    "a .node/.ele/.mesh/.msh/.vtu/.vtk file or a .stl/.off/.obj surface)");
 }
 

@@ -184,6 +184,26 @@ void write_openfoam(const std::string& dir, const PolyMesh& mesh, bool binary) {
       out << ")\n";
       close(out, p);
     }
+    std::vector<int> regions = mesh.cell_region;
+    std::sort(regions.begin(), regions.end());
+    regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
+    if (regions.size() > 1) {
+      // One cellZone per region, named region<id> (always ASCII).
+      const fs::path p = poly / "cellZones";
+      std::ofstream out = open(p);
+      Writer{false}.header(out, "regIOobject", "constant/polyMesh", "cellZones");
+      out << regions.size() << "\n(\n";
+      for (int r : regions) {
+        std::vector<std::int32_t> cells;
+        for (int c = 0; c < mesh.cell_count(); ++c)
+          if (mesh.cell_region[c] == r) cells.push_back(c);
+        out << "region" << r << "\n{\n    type            cellZone;\n    cellLabels      List<label> ";
+        Writer{false}.labels(out, cells);
+        out << ";\n}\n";
+      }
+      out << ")\n";
+      close(out, p);
+    }
     // Swap the finished case in; a previous case at `dir` is replaced.
     const fs::path old = target.string() + ".old" + std::to_string(::getpid());
     if (fs::exists(target)) fs::rename(target, old);

@@ -15,32 +15,12 @@
 #include "cvtmesh/postprocess/boundary_facets.hpp"
 #include "cvtmesh/postprocess/cell_geometry.hpp"
 #include "cvtmesh/postprocess/quality.hpp"
+#include "interface_faces.hpp"
+#include "vertex_name.hpp"
 
 namespace cvtmesh {
 
 namespace {
-
-// A vertex's name: the sorted atoms of the planes it lies on.
-// Atom kinds (low 3 bits): seed, wall, VOI face, VOI edge, VOI point.
-enum Atom : std::int64_t { kSeed = 0, kWall = 1, kFace = 2, kEdge = 3, kPoint = 4 };
-constexpr int kMaxAtoms = 8;
-using Key = std::array<std::int64_t, kMaxAtoms>;
-constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
-
-std::int64_t atom(Atom kind, std::int64_t id) { return id * 8 + kind; }
-std::int64_t edge_id(int a, int b) { return (static_cast<std::int64_t>(std::min(a, b)) << 30) | std::max(a, b); }
-
-struct KeyHash {
-  std::size_t operator()(const Key& k) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (std::int64_t a : k) {
-      if (a == kNone) break;
-      h ^= static_cast<std::uint64_t>(a);
-      h *= 1099511628211ull;
-    }
-    return h;
-  }
-};
 
 struct Polygon {
   PlaneTag tag;
@@ -51,6 +31,7 @@ struct CellPolygons {
   std::vector<Key> key;
   std::vector<Vec3> position;
   std::vector<Polygon> polygon;
+  std::vector<Polygon> interface;  // on interface triangles (tagged by the part's face)
   int merged_faces = 0;
   double merge_volume = 0;  // the cell's mesh volume minus its restricted cell's
 };
@@ -58,14 +39,21 @@ struct CellPolygons {
 // What of the VOI a vertex lies on, and whether that entity disappears from
 // the mesh: inner VOI faces, edges and points, and the edges and points
 // inside a planar boundary facet (coplanar pieces of a cell are one face).
+// For one region of a VOI meshed region by region, atoms name the whole
+// VOI's faces and points, so that both sides of an interface name alike.
 struct VoiTopology {
   const Domain* domain = nullptr;
   const BoundaryFacets* facets = nullptr;
+  const SubDomain* part = nullptr;
 
+  int point(int v) const { return part ? part->point[v] : v; }
+  bool interface(PlaneTag t) const {
+    return part && t.kind() == PlaneKind::TetFace && part->interface[static_cast<int>(t.id())];
+  }
   // The atom of the VOI entity where the given VOI faces meet, and whether it is interior.
   std::pair<std::int64_t, bool> entity(const std::vector<std::int64_t>& faces) const {
     if (faces.size() == 1)
-      return {atom(kFace, faces[0]), !domain->face_on_boundary(static_cast<int>(faces[0]))};
+      return {atom(kFace, part ? part->face[faces[0]] : faces[0]), !domain->face_on_boundary(static_cast<int>(faces[0]))};
     std::vector<int> common(domain->faces()[faces[0]].begin(), domain->faces()[faces[0]].end());
     for (std::size_t k = 1; k < faces.size() && k < 3; ++k) {
       const auto& f = domain->faces()[faces[k]];
@@ -74,9 +62,9 @@ struct VoiTopology {
                    common.end());
     }
     if (common.size() >= 2)
-      return {atom(kEdge, edge_id(common[0], common[1])), !facets->is_crease(common[0], common[1])};
+      return {atom(kEdge, edge_id(point(common[0]), point(common[1]))), !facets->is_crease(common[0], common[1])};
     const int v = common.empty() ? -1 : common[0];
-    return {atom(kPoint, v), v < 0 || !facets->is_crease_point(v)};
+    return {atom(kPoint, v < 0 ? v : point(v)), v < 0 || !facets->is_crease_point(v)};
   }
   // Faces of a cell are grouped by plane: boundary pieces by their facet.
   std::int64_t plane_key(PlaneTag tag) const {
@@ -90,29 +78,12 @@ struct VoiTopology {
 // Returns the number of loops.
 int chain_loops(const std::vector<std::pair<int, int>>& e, PlaneTag tag, const std::vector<char>& interior,
                 std::vector<Polygon>& out) {
-  std::vector<std::pair<int, int>> rim;
-  for (const auto& [a, b] : e)
-    if (std::find(e.begin(), e.end(), std::make_pair(b, a)) == e.end()) rim.emplace_back(a, b);
-  std::vector<char> used(rim.size(), 0);
   int loops = 0;
-  for (std::size_t s = 0; s < rim.size(); ++s) {
-    if (used[s]) continue;
+  for (const std::vector<int>& rim : rim_loops(e)) {
     Polygon poly;
     poly.tag = tag;
-    std::size_t cur = s;
-    while (!used[cur]) {
-      used[cur] = 1;
-      if (!interior[rim[cur].first]) poly.vertex.push_back(rim[cur].first);
-      const int head = rim[cur].second;
-      std::size_t nxt = cur;
-      for (std::size_t t = 0; t < rim.size(); ++t)
-        if (!used[t] && rim[t].first == head) {
-          nxt = t;
-          break;
-        }
-      if (nxt == cur) break;
-      cur = nxt;
-    }
+    for (int v : rim)
+      if (!interior[v]) poly.vertex.push_back(v);
     if (poly.vertex.size() >= 3) out.push_back(std::move(poly)), ++loops;
   }
   return loops;
@@ -130,47 +101,21 @@ double fan_flux(const std::vector<int>& loop, const std::vector<Vec3>& position,
   return flux;
 }
 
-// Whether a loop, seen along its area vector, is a simple polygon: no two
-// edges that are not neighbours cross or touch.
-bool simple_loop(const std::vector<int>& loop, const std::vector<Vec3>& position, const Vec3& area) {
-  const Vec3 n = area.normalized();
-  const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
-  const int m = static_cast<int>(loop.size());
-  std::vector<Eigen::Vector2d> q(m);
-  for (int k = 0; k < m; ++k) q[k] = {u.dot(position[loop[k]]), w.dot(position[loop[k]])};
-  auto orient = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-    const Eigen::Vector2d x = b - a, y = c - a;
-    return x.x() * y.y() - x.y() * y.x();
-  };
-  for (int i = 0; i < m; ++i)
-    for (int j = i + 2; j < m; ++j) {
-      if (i == 0 && j == m - 1) continue;
-      const auto &a = q[i], &b = q[(i + 1) % m], &c = q[j], &d = q[(j + 1) % m];
-      const double abc = orient(a, b, c), abd = orient(a, b, d), cda = orient(c, d, a), cdb = orient(c, d, b);
-      if (abc == 0 && abd == 0) {  // collinear: do they overlap along the line?
-        const Eigen::Vector2d t = b - a;
-        const double s0 = t.dot(c - a), s1 = t.dot(d - a);
-        if (std::max(s0, s1) >= 0 && std::min(s0, s1) <= t.squaredNorm()) return false;
-      } else if (abc * abd <= 0 && cda * cdb <= 0) {
-        return false;
-      }
-    }
-  return true;
-}
-
 // The centroid of a cell from its planar polygons: tetrahedra from its first
 // point to the fan of each polygon from its first point.
 Vec3 cell_centroid(const CellPolygons& cell) {
   const Vec3 o = cell.position[0];
   Vec3 first = Vec3::Zero();
   double volume = 0;
-  for (const Polygon& poly : cell.polygon) {
-    const Vec3& a = cell.position[poly.vertex[0]];
-    for (std::size_t k = 1; k + 1 < poly.vertex.size(); ++k) {
-      const Vec3 &b = cell.position[poly.vertex[k]], &c = cell.position[poly.vertex[k + 1]];
-      const double v = (a - o).dot((b - o).cross(c - o)) / 6.0;
-      volume += v;
-      first += v * (a + b + c - 3 * o) / 4.0;
+  for (const auto* polygons : {&cell.polygon, &cell.interface}) {
+    for (const Polygon& poly : *polygons) {
+      const Vec3& a = cell.position[poly.vertex[0]];
+      for (std::size_t k = 1; k + 1 < poly.vertex.size(); ++k) {
+        const Vec3 &b = cell.position[poly.vertex[k]], &c = cell.position[poly.vertex[k + 1]];
+        const double v = (a - o).dot((b - o).cross(c - o)) / 6.0;
+        volume += v;
+        first += v * (a + b + c - 3 * o) / 4.0;
+      }
     }
   }
   return o + first / volume;
@@ -290,14 +235,16 @@ void add_equidistant_seeds(const Vec3& x, const std::vector<Vec3>& seeds, const 
       if (equidistant(*j) && std::find(named.begin(), named.end(), *j) == named.end()) named.push_back(*j);
 }
 
-// The polygons of one seed's cell, pieces joined and vertices named.
+// The polygons of one seed's cell, pieces joined and vertices named (by the
+// seeds' ids in `global`, when given).
 CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, const VoiTopology& voi,
                            const RestrictedDiagram& rvd, const std::vector<Vec3>& seeds,
-                           const BoundaryMerge& merge) {
+                           const std::vector<int>* global, const BoundaryMerge& merge) {
   CellPolygons out;
   std::unordered_map<Key, int, KeyHash> local;
   std::vector<char> interior;  // by local vertex
   std::map<std::int64_t, std::vector<std::pair<int, int>>> edges;  // by plane tag: directed edges
+  std::map<std::int64_t, std::vector<std::pair<int, int>>> interface_edges;  // by the part's face
   for (const ConvexCell& piece : pieces) {
     // Tags of the faces through each vertex.
     std::vector<std::vector<PlaneTag>> through(piece.vertex_count());
@@ -314,18 +261,17 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
         else voi_faces.push_back(t.id());
       }
       add_equidistant_seeds(piece.vertex(v), seeds, rvd, named);
-      for (int j : named) atoms.push_back(atom(kSeed, j));
+      for (int j : named) atoms.push_back(atom(kSeed, global ? (*global)[j] : j));
       bool inner = false;
       if (!voi_faces.empty()) {
         const auto [a, in] = voi.entity(voi_faces);
+        // A point of the VOI is named by itself, whichever cells meet there
+        // (the cells of both sides of an interface, say).
+        if (atom_kind(a) == kPoint && atom_id(a) >= 0) atoms.clear();
         atoms.push_back(a);
         inner = in;
       }
-      std::sort(atoms.begin(), atoms.end());
-      atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
-      Key key;
-      key.fill(kNone);
-      for (std::size_t k = 0; k < atoms.size() && k < kMaxAtoms; ++k) key[k] = atoms[k];
+      const Key key = make_key(std::move(atoms));
       const auto [it, fresh] = local.emplace(key, static_cast<int>(out.key.size()));
       if (fresh) {
         out.key.push_back(key);
@@ -341,7 +287,7 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
     for (int f = 0; f < piece.face_count(); ++f) {
       const PlaneTag tag = piece.face_tag(f);
       if (tag.kind() == PlaneKind::TetFace && !voi.domain->face_on_boundary(static_cast<int>(tag.id()))) continue;
-      auto& e = edges[voi.plane_key(tag)];
+      auto& e = voi.interface(tag) ? interface_edges[tag.packed] : edges[voi.plane_key(tag)];
       const int* loop = piece.face_begin(f);
       const int n = piece.face_size(f);
       for (int k = 0; k < n; ++k) {
@@ -353,6 +299,7 @@ CellPolygons cell_polygons(int seed, const std::vector<ConvexCell>& pieces, cons
   // Per plane: cancel edges used both ways (piece seams), chain the rest into
   // loops, drop vertices that only inner VOI faces made.
   for (const auto& [packed, e] : edges) chain_loops(e, PlaneTag{packed}, interior, out.polygon);
+  for (const auto& [packed, e] : interface_edges) chain_loops(e, PlaneTag{packed}, interior, out.interface);
   if (merge.max_skewness > 0 && voi.facets && !out.polygon.empty())
     out.merge_volume = merge_skewed_boundary_faces(out, interior, *voi.facets, merge, out.merged_faces);
   return out;
@@ -384,6 +331,156 @@ void remove_faces(PolyMesh& mesh, const std::vector<char>& keep) {
   mesh.face_label = std::move(out.face_label);
 }
 
+// Cells of one or more restricted diagrams welded into one PolyMesh by the
+// names of their vertices. Cells are built in parallel a block at a time, so
+// that only one block's polygons are held, and welded in seed order
+// (deterministic). Each interior face is emitted by its lower seed, the
+// neighbour recorded as a seed id until every cell is numbered.
+class MeshAssembly {
+ public:
+  explicit MeshAssembly(int seeds) : cell_of_(seeds, -1), centroid_(seeds, Vec3::Zero()) {}
+
+  /// The cells of `seeds` (ids `global`, or 0..n-1 when null) in `region`.
+  void add(const Region& region, const SubDomain* part, const std::vector<Vec3>& seeds, const std::vector<int>* global,
+           const BoundaryMerge& merge, std::optional<PowerSites> power) {
+    const RestrictedDiagram rvd(region, seeds, std::move(power));
+    std::optional<BoundaryFacets> facets;
+    if (region.domain) facets.emplace(*region.domain);
+    const VoiTopology voi{region.domain, facets ? &*facets : nullptr, part};
+    const int n = rvd.size();
+    if (region.domain && mesh_.label_name.empty()) mesh_.label_name = region.domain->label_names();
+    constexpr int kBlock = 1 << 14;
+    std::vector<CellPolygons> cells;
+    for (int first = 0; first < n; first += kBlock) {
+      const int count = std::min(kBlock, n - first);
+      cells.assign(count, CellPolygons{});
+      parallel_for(count, [&](std::size_t k) {
+        thread_local std::vector<ConvexCell> pieces;
+        const int i = first + static_cast<int>(k);
+        rvd.cell(i, pieces);
+        cells[k] = cell_polygons(i, pieces, voi, rvd, seeds, global, merge);
+      });
+      // PolyMesh indexes with int; a block adds far fewer than 2^26 face points.
+      constexpr std::size_t kRoom = std::numeric_limits<int>::max() - (std::size_t{1} << 26);
+      if (mesh_.face_points.size() > kRoom || mesh_.points.size() > kRoom)
+        throw InputError("the mesh of " + std::to_string(cell_of_.size()) + " cells outgrows PolyMesh's 32-bit indices (" +
+                         std::to_string(mesh_.face_points.size()) + " face points after " +
+                         std::to_string(mesh_.cell_count()) + " cells)");
+      for (int k = 0; k < count; ++k) weld(cells[k], first + k, region, part, seeds, global, voi);
+    }
+  }
+
+  /// The common refinement of the interface pieces, and the points it adds
+  /// inserted where other faces run along them.
+  void join_interfaces(const BoundaryMerge& merge) {
+    std::vector<int> interface_faces;
+    std::vector<InterfaceFace> refined = refine_interfaces(std::move(pieces_));
+    mesh_.merged_interface_faces = merge_skewed_interface_faces(refined, centroid_, merge);
+    for (InterfaceFace& f : refined) {
+      const int a = cell_of_[f.owner_seed], b = cell_of_[f.neighbour_seed];
+      if (a < 0 || b < 0) continue;
+      if (emit(f.key, f.position, a, -1, -1)) interface_faces.push_back(mesh_.face_count() - 1), mesh_.neighbour.back() = b;
+    }
+    pieces_.clear();
+    if (!interface_faces.empty()) insert_interface_points(mesh_, interface_faces);
+  }
+
+  /// The mesh, with the neighbours of faces renumbered from seeds to cells.
+  PolyMesh finish(std::size_t first_unmapped) {
+    std::vector<char> keep(mesh_.face_count(), 1);
+    bool dropped = false;
+    for (std::size_t f = 0; f < first_unmapped; ++f) {
+      int& nb = mesh_.neighbour[f];
+      if (nb < 0) continue;
+      nb = cell_of_[nb];
+      if (nb < 0) keep[f] = 0, dropped = true;  // the neighbour's cell vanished (rounding): it never emits this face
+    }
+    if (dropped) remove_faces(mesh_, keep);
+    return std::move(mesh_);
+  }
+  std::size_t face_count() const { return mesh_.owner.size(); }
+
+ private:
+  // Appends a face of the given points (named), unless fewer than three are left.
+  bool emit(const std::vector<Key>& key, const std::vector<Vec3>& position, int owner, int plane, int label,
+            const std::vector<int>* order = nullptr) {
+    // Vertices that got one name (where more than four cells meet) appear
+    // once; a face left with fewer than three is a point or an edge.
+    const std::size_t start = mesh_.face_points.size();
+    const std::size_t n = order ? order->size() : key.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const int v = order ? (*order)[k] : static_cast<int>(k);
+      const auto [it, fresh] = point_of_.emplace(key[v], static_cast<int>(mesh_.points.size()));
+      if (fresh) mesh_.points.push_back(position[v]);
+      if (mesh_.face_points.size() == start || mesh_.face_points.back() != it->second)
+        mesh_.face_points.push_back(it->second);
+    }
+    if (mesh_.face_points.size() > start + 1 && mesh_.face_points.back() == mesh_.face_points[start])
+      mesh_.face_points.pop_back();
+    if (mesh_.face_points.size() < start + 3) {
+      mesh_.face_points.resize(start);
+      return false;
+    }
+    mesh_.face_offset.push_back(static_cast<int>(mesh_.face_points.size()));
+    mesh_.owner.push_back(owner);
+    mesh_.neighbour.push_back(-1);
+    mesh_.face_plane.push_back(plane);
+    mesh_.face_label.push_back(label);
+    return true;
+  }
+
+  void weld(const CellPolygons& cp, int local, const Region& region, const SubDomain* part,
+            const std::vector<Vec3>& seeds, const std::vector<int>* global, const VoiTopology& voi) {
+    if (cp.polygon.empty()) return;
+    const int i = global ? (*global)[local] : local;
+    const int c = cell_of_[i] = mesh_.cell_count();
+    mesh_.merged_boundary_faces += cp.merged_faces;
+    mesh_.merge_volume += cp.merge_volume;
+    mesh_.cell_seed.push_back(i);
+    int reg = 0;
+    if (part) {
+      reg = part->region;
+    } else if (region.domain) {
+      const int t = region.domain->locate(seeds[local]);
+      if (t >= 0) reg = region.domain->tet_region()[t];
+    }
+    mesh_.cell_region.push_back(reg);
+    for (const Polygon& poly : cp.polygon) {
+      int nb = -1, plane = -1, label = -1;
+      if (poly.tag.kind() == PlaneKind::Bisector) {
+        nb = static_cast<int>(poly.tag.id());
+        if (global) nb = (*global)[nb];
+        if (nb < i) continue;  // emitted by the neighbour (or the neighbour vanished)
+      } else {
+        plane = static_cast<int>(poly.tag.id());
+        label = !region.domain ? 0
+                : poly.tag.kind() == PlaneKind::Wall ? region.domain->wall_label(plane)
+                                                     : voi.facets->label(plane);
+      }
+      if (emit(cp.key, cp.position, c, plane, label, &poly.vertex)) mesh_.neighbour.back() = nb;
+    }
+    // Interface pieces, their points welded now so that both sides' pieces
+    // see one position for a shared point.
+    if (!cp.interface.empty()) centroid_[i] = cell_centroid(cp);
+    for (const Polygon& poly : cp.interface) {
+      InterfacePiece piece{part->face[static_cast<int>(poly.tag.id())], part->region, i, {}, {}};
+      for (int v : poly.vertex) {
+        const auto [it, fresh] = point_of_.emplace(cp.key[v], static_cast<int>(mesh_.points.size()));
+        if (fresh) mesh_.points.push_back(cp.position[v]);
+        piece.key.push_back(cp.key[v]);
+        piece.position.push_back(mesh_.points[it->second]);
+      }
+      pieces_.push_back(std::move(piece));
+    }
+  }
+
+  PolyMesh mesh_;
+  std::vector<int> cell_of_;  // by seed
+  std::vector<Vec3> centroid_;  // by seed, of the cells with interface pieces
+  std::unordered_map<Key, int, KeyHash> point_of_;
+  std::vector<InterfacePiece> pieces_;
+};
+
 }  // namespace
 
 void BoundaryMerge::validate() const {
@@ -396,94 +493,25 @@ void BoundaryMerge::validate() const {
 PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const BoundaryMerge& merge,
                     std::optional<PowerSites> power) {
   merge.validate();
-  const RestrictedDiagram rvd(region, seeds, std::move(power));
-  std::optional<BoundaryFacets> facets;
-  if (region.domain) facets.emplace(*region.domain);
-  const VoiTopology voi{region.domain, facets ? &*facets : nullptr};
-  const int n = rvd.size();
-  PolyMesh mesh;
-  if (region.domain) mesh.label_name = region.domain->label_names();
-  // Cells are built in parallel a block at a time, so that only one block's
-  // polygons are held, and welded in seed order (deterministic). Each interior
-  // face is emitted by its lower seed, the neighbour recorded as a seed id
-  // until every cell is numbered.
-  constexpr int kBlock = 1 << 14;
-  std::vector<int> cell_of(n, -1);
-  std::unordered_map<Key, int, KeyHash> point_of;
-  std::vector<CellPolygons> cells;
-  for (int first = 0; first < n; first += kBlock) {
-    const int count = std::min(kBlock, n - first);
-    cells.assign(count, CellPolygons{});
-    parallel_for(count, [&](std::size_t k) {
-      thread_local std::vector<ConvexCell> pieces;
-      const int i = first + static_cast<int>(k);
-      rvd.cell(i, pieces);
-      cells[k] = cell_polygons(i, pieces, voi, rvd, seeds, merge);
-    });
-    // PolyMesh indexes with int; a block adds far fewer than 2^26 face points.
-    constexpr std::size_t kRoom = std::numeric_limits<int>::max() - (std::size_t{1} << 26);
-    if (mesh.face_points.size() > kRoom || mesh.points.size() > kRoom)
-      throw InputError("the mesh of " + std::to_string(n) + " cells outgrows PolyMesh's 32-bit indices (" +
-                       std::to_string(mesh.face_points.size()) + " face points after " + std::to_string(first) +
-                       " cells)");
-    for (int k = 0; k < count; ++k) {
-      const int i = first + k;
-      const CellPolygons& cp = cells[k];
-      if (cp.polygon.empty()) continue;
-      const int c = cell_of[i] = mesh.cell_count();
-      mesh.merged_boundary_faces += cp.merged_faces;
-      mesh.merge_volume += cp.merge_volume;
-      mesh.cell_seed.push_back(i);
-      int reg = 0;
-      if (region.domain) {
-        const int t = region.domain->locate(seeds[i]);
-        if (t >= 0) reg = region.domain->tet_region()[t];
-      }
-      mesh.cell_region.push_back(reg);
-      for (const Polygon& poly : cp.polygon) {
-        int nb = -1, plane = -1, label = -1;
-        if (poly.tag.kind() == PlaneKind::Bisector) {
-          nb = static_cast<int>(poly.tag.id());
-          if (nb < i) continue;  // emitted by the neighbour (or the neighbour vanished)
-        } else {
-          plane = static_cast<int>(poly.tag.id());
-          label = !region.domain ? 0
-                  : poly.tag.kind() == PlaneKind::Wall ? region.domain->wall_label(plane)
-                                                       : facets->label(plane);
-        }
-        // Vertices that got one name (where more than four cells meet) appear
-        // once; a face left with fewer than three is a point or an edge.
-        const std::size_t start = mesh.face_points.size();
-        for (int v : poly.vertex) {
-          const auto [it, fresh] = point_of.emplace(cp.key[v], static_cast<int>(mesh.points.size()));
-          if (fresh) mesh.points.push_back(cp.position[v]);
-          if (mesh.face_points.size() == start || mesh.face_points.back() != it->second)
-            mesh.face_points.push_back(it->second);
-        }
-        if (mesh.face_points.size() > start + 1 && mesh.face_points.back() == mesh.face_points[start])
-          mesh.face_points.pop_back();
-        if (mesh.face_points.size() < start + 3) {
-          mesh.face_points.resize(start);
-          continue;
-        }
-        mesh.face_offset.push_back(static_cast<int>(mesh.face_points.size()));
-        mesh.owner.push_back(c);
-        mesh.neighbour.push_back(nb);
-        mesh.face_plane.push_back(plane);
-        mesh.face_label.push_back(label);
-      }
-    }
+  MeshAssembly assembly(static_cast<int>(seeds.size()));
+  assembly.add(region, nullptr, seeds, nullptr, merge, std::move(power));
+  return assembly.finish(assembly.face_count());
+}
+
+PolyMesh build_mesh_by_region(const std::vector<SubDomain>& parts, const std::vector<Vec3>& seeds,
+                              const std::vector<int>& seed_part, const BoundaryMerge& merge) {
+  merge.validate();
+  MeshAssembly assembly(static_cast<int>(seeds.size()));
+  for (std::size_t r = 0; r < parts.size(); ++r) {
+    std::vector<int> global;
+    std::vector<Vec3> local;
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+      if (seed_part[i] == static_cast<int>(r)) global.push_back(static_cast<int>(i)), local.push_back(seeds[i]);
+    assembly.add(Region::voi(parts[r].domain), &parts[r], local, &global, merge, std::nullopt);
   }
-  std::vector<char> keep(mesh.face_count(), 1);
-  bool dropped = false;
-  for (int f = 0; f < mesh.face_count(); ++f) {
-    int& nb = mesh.neighbour[f];
-    if (nb < 0) continue;
-    nb = cell_of[nb];
-    if (nb < 0) keep[f] = 0, dropped = true;  // the neighbour's cell vanished (rounding): it never emits this face
-  }
-  if (dropped) remove_faces(mesh, keep);
-  return mesh;
+  const std::size_t welded = assembly.face_count();
+  assembly.join_interfaces(merge);
+  return assembly.finish(welded);
 }
 
 }  // namespace cvtmesh

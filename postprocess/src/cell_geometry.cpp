@@ -1,5 +1,8 @@
 #include "cvtmesh/postprocess/cell_geometry.hpp"
 
+#include <Eigen/Core>
+#include <algorithm>
+
 #include "cvtmesh/engine/parallel.hpp"
 
 namespace cvtmesh {
@@ -77,6 +80,60 @@ std::vector<CellMoments> all_cell_moments(const PolyMesh& mesh) {
     out[c] = cell_moments(mesh, faces[c], outward);
   });
   return out;
+}
+
+std::vector<std::vector<int>> rim_loops(const std::vector<std::pair<int, int>>& e) {
+  std::vector<std::pair<int, int>> rim;
+  for (const auto& [a, b] : e)
+    if (std::find(e.begin(), e.end(), std::make_pair(b, a)) == e.end()) rim.emplace_back(a, b);
+  std::vector<char> used(rim.size(), 0);
+  std::vector<std::vector<int>> loops;
+  for (std::size_t s = 0; s < rim.size(); ++s) {
+    if (used[s]) continue;
+    std::vector<int> loop;
+    std::size_t cur = s;
+    while (!used[cur]) {
+      used[cur] = 1;
+      loop.push_back(rim[cur].first);
+      const int head = rim[cur].second;
+      std::size_t nxt = cur;
+      for (std::size_t t = 0; t < rim.size(); ++t)
+        if (!used[t] && rim[t].first == head) {
+          nxt = t;
+          break;
+        }
+      if (nxt == cur) break;
+      cur = nxt;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+bool simple_loop(const std::vector<int>& loop, const std::vector<Vec3>& position, const Vec3& area) {
+  const Vec3 n = area.normalized();
+  const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
+  const int m = static_cast<int>(loop.size());
+  std::vector<Eigen::Vector2d> q(m);
+  for (int k = 0; k < m; ++k) q[k] = {u.dot(position[loop[k]]), w.dot(position[loop[k]])};
+  auto orient = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const Eigen::Vector2d x = b - a, y = c - a;
+    return x.x() * y.y() - x.y() * y.x();
+  };
+  for (int i = 0; i < m; ++i)
+    for (int j = i + 2; j < m; ++j) {
+      if (i == 0 && j == m - 1) continue;
+      const auto &a = q[i], &b = q[(i + 1) % m], &c = q[j], &d = q[(j + 1) % m];
+      const double abc = orient(a, b, c), abd = orient(a, b, d), cda = orient(c, d, a), cdb = orient(c, d, b);
+      if (abc == 0 && abd == 0) {  // collinear: do they overlap along the line?
+        const Eigen::Vector2d t = b - a;
+        const double s0 = t.dot(c - a), s1 = t.dot(d - a);
+        if (std::max(s0, s1) >= 0 && std::min(s0, s1) <= t.squaredNorm()) return false;
+      } else if (abc * abd <= 0 && cda * cdb <= 0) {
+        return false;
+      }
+    }
+  return true;
 }
 
 }  // namespace cvtmesh

@@ -66,6 +66,12 @@ MeshCheck check_mesh(const PolyMesh& mesh, double expected_volume, double rel_to
 
 ShapeCheck check_shapes(const PolyMesh& mesh, double rel_tol) {
   ShapeCheck r;
+  // A face between cells of two regions lies on a faceted interface, as a
+  // boundary face lies on the faceted boundary: measured as those are.
+  auto internal = [&](int f) {
+    const int nb = mesh.neighbour[f];
+    return nb >= 0 && (mesh.cell_region.empty() || mesh.cell_region[nb] == mesh.cell_region[mesh.owner[f]]);
+  };
   auto problem = [&](const std::string& s) {
     if (r.problems.size() < 10) r.problems.push_back(s);
   };
@@ -86,7 +92,7 @@ ShapeCheck check_shapes(const PolyMesh& mesh, double rel_tol) {
       const Vec3 fc = loop_centroid(mesh.points, mesh.face_begin(f), mesh.face_size(f));
       for (int k = 0; k < mesh.face_size(f); ++k)
         face_warp[f] = std::max(face_warp[f], std::abs(n.dot(mesh.points[mesh.face_begin(f)[k]] - fc)) / h);
-      double& excess = mesh.neighbour[f] >= 0 ? concavity : boundary_concavity;
+      double& excess = internal(f) ? concavity : boundary_concavity;
       for (int p : pts) excess = std::max(excess, n.dot(mesh.points[p] - fc) / h);
     }
     if (boundary_concavity > rel_tol) ++r.concave_boundary_cells;
@@ -98,7 +104,7 @@ ShapeCheck check_shapes(const PolyMesh& mesh, double rel_tol) {
     }
   }
   for (int f = 0; f < mesh.face_count(); ++f) {
-    if (mesh.neighbour[f] < 0) {
+    if (!internal(f)) {
       r.max_boundary_warp = std::max(r.max_boundary_warp, face_warp[f]);
       r.warped_boundary_faces += face_warp[f] > rel_tol;
       continue;

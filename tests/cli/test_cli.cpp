@@ -188,6 +188,16 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
   check_rejected("--boundary-skewness 2 --feature-angle 95", "feature angle");
   check_rejected("--boundary-skewness 2 --sliver-face 0.01", "cannot be combined");
   check_rejected("--seeds-in " + write_file("bad.xyz", "0 0 0\n1 x 2\n"), "bad.xyz:2");
+  check_rejected("--domain strata:2 --seeds-per-region 10,20", "2 counts for the 3 regions");
+  check_rejected("--domain strata:2 --seeds-per-region 1:10,2:x,3:5", "'x' is not a number of seeds");
+  check_rejected("--domain strata:2 --seeds-per-region 1:10,2:10", "region 3 of the VOI has no seed count");
+  check_rejected("--domain strata:2 --seeds-per-region 1:10,1:10,3:5", "region 1 given twice");
+  check_rejected("--domain strata:2 --seeds-per-region 1:10,20,3:5", "with its region id, or none");
+  check_rejected("--domain strata:2 --seeds-per-region 0", "'0' is not a number of seeds");
+  check_rejected("--domain strata:0", "whole number in 1..100");
+  check_rejected("--case test3 --domain strata:2 --seeds-per-region 5 --seeds-in " +
+                     write_file("three.xyz", "1 1 0.1\n1 1 0.5\n1 1 0.9\n"),
+                 "initial seeds cannot be combined with seeds per region");
   // Outputs that cannot be written are refused before the run.
   check_rejected("--report /nonexistent-dir/r.json", "--report /nonexistent-dir/r.json: the directory");
   check_rejected("--openfoam /nonexistent-dir/case", "does not exist or is not writable");
@@ -198,7 +208,7 @@ TEST_CASE("--help documents every option") {
   CHECK(o.code == 0);
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
                           "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "--boundary-skewness",
-                          "--feature-angle", "--no-quality", "--write-invalid", "--energy", "--function", "--sizing", "--dual-out", "--refine-to", "test5-constant", "BD"})
+                          "--feature-angle", "--no-quality", "--write-invalid", "--energy", "--function", "--sizing", "--dual-out", "--refine-to", "--seeds-per-region", "test5-constant", "BD", "test3", "strata", "well"})
     CHECK(o.out.find(opt) != std::string::npos);
 }
 
@@ -317,4 +327,26 @@ TEST_CASE("progress goes to stderr as plain lines when it is not a terminal, and
   CHECK(hier.err.find("leaves 4/4  merges 3/3  merge energy") != std::string::npos);
   CHECK(hier.err.find("s left") != std::string::npos);
   CHECK(run(common + "--quiet").err.empty());
+}
+
+TEST_CASE("Test 3 (--case test3): the strata meshed region by region, with cellZones, the region array and a report per region") {
+  const std::string mesh = scratch("test3.vtu"), report = scratch("test3.json"), foam = scratch("test3_foam");
+  const std::string args = "run --quiet --case test3 --domain strata:2 --seeds-per-region 1:60,2:40,3:50 --max-iter 10 ";
+  const Outcome o = run(args + "--out " + mesh + " --report " + report);
+  INFO(o.err);
+  REQUIRE(o.code == 0);
+  const std::string json = slurp(report);
+  for (const char* key : {"\"regions\"", "\"region\": 1", "\"region\": 3", "\"seeds\": 40", "\"interface_faces_merged\""})
+    CHECK(json.find(key) != std::string::npos);
+  const Outcome c = run("check " + mesh + " --volume 4");
+  INFO(c.out);
+  CHECK(c.code == 0);
+  // The OpenFOAM case (interface faces merged where skewed, as for the boundary).
+  REQUIRE(run(args + "--out '' --openfoam " + foam).code == 0);
+  const std::string zones = slurp(foam + "/constant/polyMesh/cellZones");
+  for (const char* zone : {"region1", "region2", "region3", "cellZone"}) CHECK(zones.find(zone) != std::string::npos);
+  cvtmesh::test::require_python_vtk();
+  const std::string check = "/usr/bin/python3 " + std::string(CVTMESH_TEST_SCRIPTS) + "/check_vtu.py " + mesh +
+                            " --cells 150 --volume 4 --arrays seed_id,region,volume";
+  CHECK(std::system(check.c_str()) == 0);
 }

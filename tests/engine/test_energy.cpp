@@ -3,6 +3,7 @@
 #include <random>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/subdomain.hpp"
 #include "cvtmesh/io/domain_io.hpp"
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -41,6 +42,9 @@ std::vector<NamedDomain> gradient_domains() {
   d.push_back({"cube20", make_cube_grid(20)});
   d.push_back({"torus", make_torus(1.0, 0.4, 500)});
   d.push_back({"sphere-hole", make_sphere_hole()});
+  // The middle stratum of Test 3's model, meshed on its own: curved faceted
+  // top and bottom, as region-by-region meshing optimises it.
+  d.push_back({"stratum 2", subdomain(make_strata(3), 2).domain});
   return d;
 }
 
@@ -129,7 +133,7 @@ TEST_CASE("energy evaluation does not depend on the thread count") {
 TEST_CASE("the gradient is that of the computed energy for every built-in field and domain, at random seeds") {
   for (const NamedDomain& d : gradient_domains()) {
     const Region region = Region::voi(d.domain);
-    for (const char* spec : {"iso", "constant", "radial", "levy", "cylinder", "periodic", "periodic-radial"}) {
+    for (const char* spec : {"iso", "constant", "radial", "well", "levy", "cylinder", "periodic", "periodic-radial"}) {
       const Field field = make_field(spec, d.domain);
       const std::vector<Vec3> seeds = sample_seeds(d.domain, field, 150, 23);
       INFO("domain " << d.name);
@@ -160,9 +164,9 @@ TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
 
 TEST_CASE("a field's derivative matches central differences of its matrix") {
   const Domain cube = make_cube_grid(2);
-  // radial, levy and periodic-radial carry analytic frame derivatives; the
+  // radial, well, levy and periodic-radial carry analytic frame derivatives; the
   // third point is 0.036 from the radial field's polar axis, where its frame turns fastest.
-  for (const char* spec : {"radial", "levy", "cylinder", "periodic", "periodic-radial"}) {
+  for (const char* spec : {"radial", "well", "levy", "cylinder", "periodic", "periodic-radial"}) {
     const Field field = make_field(spec, cube);
     for (const Vec3& y : {Vec3(0.3, 0.6, 0.2), Vec3(0.8, 0.1, 0.45), Vec3(0.52, 0.47, 0.9)}) {
       const FieldJet jet = field.jet(y, 4);

@@ -14,6 +14,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,6 +95,11 @@ struct Options {
   int threads = 0;                ///< 0 = all cores
   std::uint64_t random_seed = 1;  ///< fixed default: the same input gives the same mesh
   std::vector<Vec3> initial_seeds;  ///< optional: used instead of sampling
+  /// Test 3, region by region: the number of seeds of each region of the VOI
+  /// (by region id; every region needs one, `seeds` is then unused). Each
+  /// region is optimised and meshed on its own, no cell crosses an interface,
+  /// and the faces on each interface are the common refinement of both sides'.
+  std::map<int, int> region_seeds;
   SolverOptions solver;           ///< p, iterations, tolerance, descent
   /// Both methods: end the optimisation after this many seconds (0: no limit)
   /// with the seeds reached (status time_limit); the mesh is built from them.
@@ -131,6 +137,13 @@ struct Statistics {
   static Statistics of(const std::vector<double>& v);
 };
 
+/// Region by region (Options::region_seeds): how one region's solve ended.
+struct RegionSummary {
+  int region = 0, seeds = 0, cells = 0, iterations = 0;
+  double energy = 0;
+  Termination status = Termination::Converged;
+};
+
 struct Report {
   Method method = Method::Exact;
   std::string energy_model = "lp-cvt";  ///< lp-cvt, levy-liu or ovt
@@ -140,6 +153,7 @@ struct Report {
   double domain_volume = 0, cells_volume = 0;
   int merged_boundary_faces = 0;
   double merge_volume = 0;  ///< cells_volume - domain_volume caused by those merges
+  int merged_interface_faces = 0;  ///< region by region: the same across bends of interfaces
   bool valid = false;  ///< the mesh tiles the VOI and every cell is closed
   std::vector<std::string> problems;  ///< an invalid mesh: the first few faults found
   /// The seeds were moved by this fraction of a cell size, because those
@@ -150,7 +164,8 @@ struct Report {
   /// Hierarchical: converged when every leaf and merge converged, else the
   /// first other status.
   Termination status = Termination::Converged;
-  std::vector<StageSummary> stages;  ///< exact method: how each stage ended
+  std::vector<StageSummary> stages;  ///< exact method: how each stage ended (region after region)
+  std::vector<RegionSummary> regions;  ///< region by region only
   Statistics grad_norm, shape_ratio;
   std::vector<IterationRecord> history;
   std::vector<QualityStat> quality;  ///< finite-volume quality (see quality.hpp)

@@ -14,5 +14,9 @@ Domain make_sphere_hole(double hole = 0.3);
 Domain make_sphere(double radius = 1, int tets = 6000);
 /// Test 5: [0,1]^3 split into n^3 hexahedra, each split into 6 tetrahedra (Kuhn).
 Domain make_cube_grid(int n = 20);
+/// Test 3's stand-in for the paper's (unpublished) geological model: the box
+/// [0,2]^2 x [0,1] in three strata, regions 1, 2, 3 from the bottom, between
+/// two smooth non-planar horizons; a grid of 2n x 2n x n cells of six tetrahedra.
+Domain make_strata(int cells = 12);
 
 }  // namespace cvtmesh

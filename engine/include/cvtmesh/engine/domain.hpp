@@ -25,9 +25,11 @@ class Domain {
   /// degenerate tetrahedra, faces shared by more than two tetrahedra or by two
   /// on the same side, a boundary that is not a closed edge-manifold surface.
   /// tets: #T by 4 point indices; region: #T material ids (empty = all 0);
-  /// surface_labels: boundary triangles (any orientation) with their label.
+  /// surface_labels: boundary triangles (any orientation) with their label;
+  /// convex_walls: false keeps a convex VOI tetrahedral (no walls, see is_convex).
   Domain(std::string source, std::vector<Vec3> points, std::vector<std::array<int, 4>> tets,
-         std::vector<int> region = {}, const std::vector<SurfaceLabel>& surface_labels = {});
+         std::vector<int> region = {}, const std::vector<SurfaceLabel>& surface_labels = {},
+         bool convex_walls = true);
 
   const std::string& source() const { return source_; }
   const std::vector<Vec3>& points() const { return point_; }

@@ -17,7 +17,9 @@ namespace cvtmesh {
 /// per surface label, in label order: named as the VOI names the label,
 /// otherwise `walls` for label 0 and `surface<label>` for the others; all of
 /// type wall. `binary`: OpenFOAM's binary format (faceCompactList, 32-bit
-/// labels, 64-bit scalars) instead of ASCII. Throws InputError when
+/// labels, 64-bit scalars) instead of ASCII. Cells of more than one region
+/// (PolyMesh::cell_region) get one cellZone per region, named region<id>.
+/// Throws InputError when
 /// the directory cannot be written.
 void write_openfoam(const std::string& dir, const PolyMesh& mesh, bool binary = false);
 

@@ -10,6 +10,7 @@
 
 #include "cvtmesh/engine/delaunay.hpp"
 #include "cvtmesh/engine/region.hpp"
+#include "cvtmesh/engine/subdomain.hpp"
 #include "cvtmesh/postprocess/polymesh.hpp"
 
 namespace cvtmesh {
@@ -37,5 +38,13 @@ struct BoundaryMerge {
 /// (one site per seed; CellEnergy::power_sites).
 PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const BoundaryMerge& merge = {},
                     std::optional<PowerSites> power = std::nullopt);
+
+/// A VOI meshed region by region (Test 3): seed i belongs to parts[seed_part[i]]
+/// and its cell is that of the Voronoi diagram of its part's seeds within the
+/// part. No cell crosses an interface; on each interface triangle the two
+/// sides' faces are refined into common faces (see interface_faces.hpp), so
+/// the union is conforming. Cells carry their part's region id.
+PolyMesh build_mesh_by_region(const std::vector<SubDomain>& parts, const std::vector<Vec3>& seeds,
+                              const std::vector<int>& seed_part, const BoundaryMerge& merge = {});
 
 }  // namespace cvtmesh

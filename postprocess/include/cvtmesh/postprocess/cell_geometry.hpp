@@ -3,6 +3,7 @@
 // do (OpenFOAM's primitiveMesh), so that slightly warped faces have the same
 // geometry on both sides; cells are split into tetrahedra from those fans.
 #pragma once
+#include <utility>
 #include <vector>
 
 #include "cvtmesh/postprocess/polymesh.hpp"
@@ -13,6 +14,14 @@ namespace cvtmesh {
 Vec3 loop_area(const std::vector<Vec3>& points, const int* loop, int n);
 /// The area-weighted centroid of a point loop.
 Vec3 loop_centroid(const std::vector<Vec3>& points, const int* loop, int n);
+
+/// Cancels directed edges used both ways (the seams between pieces of one
+/// face) and chains the rest into loops, each from an unused edge as far as
+/// edges continue it.
+std::vector<std::vector<int>> rim_loops(const std::vector<std::pair<int, int>>& edges);
+/// Whether a loop, seen along its area vector, is a simple polygon: no two
+/// edges that are not neighbours cross or touch.
+bool simple_loop(const std::vector<int>& loop, const std::vector<Vec3>& position, const Vec3& area);
 
 struct CellMoments {
   double volume = 0;

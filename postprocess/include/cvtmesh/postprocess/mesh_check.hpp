@@ -21,12 +21,15 @@ struct MeshCheck {
 MeshCheck check_mesh(const PolyMesh& mesh, double expected_volume, double rel_tol = 1e-9);
 
 /// The finer checks of `cvtmesh check`, each relative to a cell's size V^(1/3).
+/// Faces between cells of different regions (a VOI meshed region by region)
+/// follow a faceted interface as boundary faces follow the faceted boundary,
+/// and are measured with the boundary faces.
 struct ShapeCheck {
   /// A point beyond the plane of one of its cell's internal faces. (A
   /// restricted Voronoi cell lies inside every bisector: it is convex across
   /// its internal faces even where a concave VOI boundary cuts it.)
   int non_convex_cells = 0;
-  int concave_boundary_cells = 0;  ///< a point beyond one of its boundary faces: the VOI is concave there
+  int concave_boundary_cells = 0;  ///< a point beyond one of its boundary (or interface) faces: concave there
   int warped_faces = 0;       ///< an internal face with a point off its plane
   /// Boundary faces with a point off their plane: expected only where faces
   /// were merged across bends of a curved surface (BoundaryMerge).

@@ -29,6 +29,9 @@ struct PolyMesh {
   /// and the cells' volume minus the VOI's that this causes (0 without merges).
   int merged_boundary_faces = 0;
   double merge_volume = 0;
+  /// Region by region: faces between two cells merged across a bend of an
+  /// interface (see BoundaryMerge; the total volume is unchanged).
+  int merged_interface_faces = 0;
   /// The cells' volume minus the VOI's: non-zero only where boundary faces
   /// were merged across bends of the surface (a feature angle above 0).
   double smoothing_volume = 0;
