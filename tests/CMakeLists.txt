@@ -104,6 +104,11 @@ add_test(NAME checkMesh_test3_strata
                  ${CMAKE_CURRENT_BINARY_DIR}/foam_test3 --case test3 --domain strata:3 --seeds-per-region 200
                  --max-iter 10 --lloyd-iter 10)
 set_tests_properties(checkMesh_test3_strata PROPERTIES TIMEOUT 600)
+# ... and a Gmsh model of a ball inside a box, two physical volumes.
+add_test(NAME checkMesh_regions_gmsh
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam_regions.sh $<TARGET_FILE:cvtmesh>
+                 ${CMAKE_CURRENT_BINARY_DIR}/foam_regions)
+set_tests_properties(checkMesh_regions_gmsh PROPERTIES TIMEOUT 600)
 
 # Named Gmsh surfaces become OpenFOAM patches; the binary case passes checkMesh.
 add_test(NAME checkMesh_patches_binary

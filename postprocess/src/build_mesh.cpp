@@ -375,7 +375,7 @@ class MeshAssembly {
   void join_interfaces(const BoundaryMerge& merge) {
     std::vector<int> interface_faces;
     std::vector<InterfaceFace> refined = refine_interfaces(std::move(pieces_));
-    mesh_.merged_interface_faces = merge_skewed_interface_faces(refined, centroid_, merge);
+    mesh_.merged_interface_faces = merge_interface_faces(refined, centroid_, merge);
     for (InterfaceFace& f : refined) {
       const int a = cell_of_[f.owner_seed], b = cell_of_[f.neighbour_seed];
       if (a < 0 || b < 0) continue;
@@ -383,6 +383,9 @@ class MeshAssembly {
     }
     pieces_.clear();
     if (!interface_faces.empty()) insert_interface_points(mesh_, interface_faces);
+    // Points of the pieces that no face kept: a VOI point inside a flat
+    // interface, where two cells' pieces were joined around it.
+    compact_ = true;
   }
 
   /// The mesh, with the neighbours of faces renumbered from seeds to cells.
@@ -395,7 +398,7 @@ class MeshAssembly {
       nb = cell_of_[nb];
       if (nb < 0) keep[f] = 0, dropped = true;  // the neighbour's cell vanished (rounding): it never emits this face
     }
-    if (dropped) remove_faces(mesh_, keep);
+    if (dropped || compact_) remove_faces(mesh_, keep);
     return std::move(mesh_);
   }
   std::size_t face_count() const { return mesh_.owner.size(); }
@@ -461,7 +464,7 @@ class MeshAssembly {
     }
     // Interface pieces, their points welded now so that both sides' pieces
     // see one position for a shared point.
-    if (!cp.interface.empty()) centroid_[i] = cell_centroid(cp);
+    if (!cp.interface.empty()) centroid_[i] = cell_centroid(cp);  // for merge_interface_faces
     for (const Polygon& poly : cp.interface) {
       InterfacePiece piece{part->face[static_cast<int>(poly.tag.id())], part->region, i, {}, {}};
       for (int v : poly.vertex) {
@@ -479,6 +482,7 @@ class MeshAssembly {
   std::vector<Vec3> centroid_;  // by seed, of the cells with interface pieces
   std::unordered_map<Key, int, KeyHash> point_of_;
   std::vector<InterfacePiece> pieces_;
+  bool compact_ = false;  // drop the points no face uses
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "cvtmesh/engine/tolerances.hpp"
 #include "cvtmesh/postprocess/cell_geometry.hpp"
 #include "cvtmesh/postprocess/quality.hpp"
 
@@ -185,9 +186,8 @@ std::vector<InterfaceFace> refine_interfaces(std::vector<InterfacePiece> pieces)
   return out;
 }
 
-int merge_skewed_interface_faces(std::vector<InterfaceFace>& faces, const std::vector<Vec3>& centroid,
-                                 const BoundaryMerge& merge) {
-  if (merge.max_skewness <= 0) return 0;
+int merge_interface_faces(std::vector<InterfaceFace>& faces, const std::vector<Vec3>& centroid,
+                          const BoundaryMerge& merge) {
   const double cos_bend = std::cos(merge.feature_angle * M_PI / 180);
   std::stable_sort(faces.begin(), faces.end(), [](const InterfaceFace& a, const InterfaceFace& b) {
     return std::tie(a.owner_seed, a.neighbour_seed) < std::tie(b.owner_seed, b.neighbour_seed);
@@ -218,37 +218,64 @@ int merge_skewed_interface_faces(std::vector<InterfaceFace>& faces, const std::v
       }
       loop.push_back(std::move(l));
     }
+    auto normal = [&](const std::vector<int>& l) {
+      return loop_area(position, l.data(), static_cast<int>(l.size())).normalized();
+    };
+    // Loops g and h joined along the edges they share, if that gives one simple loop.
+    auto joined = [&](int g, int h, std::vector<int>& out_loop) {
+      std::vector<std::pair<int, int>> e;
+      for (const auto* l : {&loop[g], &loop[h]})
+        for (std::size_t k = 0; k < l->size(); ++k) e.emplace_back((*l)[k], (*l)[(k + 1) % l->size()]);
+      std::vector<std::vector<int>> rim = rim_loops(e);
+      if (rim.size() != 1 || rim[0].size() + 2 > e.size()) return false;  // not sharing an edge, or not one loop
+      if (!simple_loop(rim[0], position, loop_area(position, rim[0].data(), static_cast<int>(rim[0].size()))))
+        return false;
+      out_loop = std::move(rim[0]);
+      return true;
+    };
+    // Pieces on coplanar triangles (a flat interface) make one planar face.
+    for (bool again = true; again;) {
+      again = false;
+      for (std::size_t g = 0; g < loop.size() && !again; ++g)
+        for (std::size_t h = g + 1; h < loop.size() && !again; ++h) {
+          if (loop[g].empty() || loop[h].empty()) continue;
+          const Vec3 n = normal(loop[g]);
+          if ((n - normal(loop[h])).norm() > tol::coplanar_rel) continue;
+          double size = 0;
+          for (int v : loop[g]) size = std::max(size, (position[v] - position[loop[g][0]]).norm());
+          bool flat = true;
+          for (int v : loop[h]) flat = flat && std::abs(n.dot(position[v] - position[loop[g][0]])) <= tol::coplanar_rel * size;
+          std::vector<int> j;
+          if (!flat || !joined(static_cast<int>(g), static_cast<int>(h), j)) continue;
+          loop[g] = std::move(j);
+          loop[h].clear();
+          again = true;
+        }
+    }
     auto skewness = [&](const std::vector<int>& l) {
       const int n = static_cast<int>(l.size());
       return face_skewness(position, l.data(), n, loop_centroid(position, l.data(), n),
                            loop_area(position, l.data(), n), own, &nei);
     };
     std::vector<double> skew;
-    for (const auto& l : loop) skew.push_back(skewness(l));
+    for (const auto& l : loop) skew.push_back(l.empty() ? 0 : skewness(l));
     std::vector<char> settled(loop.size(), 0);
-    for (;;) {
+    while (merge.max_skewness > 0) {
       int g = -1;
       for (std::size_t h = 0; h < loop.size(); ++h)
         if (!loop[h].empty() && !settled[h] && skew[h] > merge.max_skewness && (g < 0 || skew[h] > skew[g]))
           g = static_cast<int>(h);
       if (g < 0) break;
-      const Vec3 ng = loop_area(position, loop[g].data(), static_cast<int>(loop[g].size())).normalized();
+      const Vec3 ng = normal(loop[g]);
       int best = -1;
       std::vector<int> best_loop;
       double best_skew = skew[g];
       for (std::size_t h = 0; h < loop.size(); ++h) {
-        if (static_cast<int>(h) == g || loop[h].empty()) continue;
-        const Vec3 nh = loop_area(position, loop[h].data(), static_cast<int>(loop[h].size())).normalized();
-        if (ng.dot(nh) < cos_bend) continue;
-        std::vector<std::pair<int, int>> e;
-        for (const auto* l : {&loop[g], &loop[h]})
-          for (std::size_t k = 0; k < l->size(); ++k) e.emplace_back((*l)[k], (*l)[(k + 1) % l->size()]);
-        const std::vector<std::vector<int>> joined = rim_loops(e);
-        if (joined.size() != 1 || joined[0].size() + 2 > e.size()) continue;  // not sharing an edge, or not one loop
-        const std::vector<int>& j = joined[0];
-        if (!simple_loop(j, position, loop_area(position, j.data(), static_cast<int>(j.size())))) continue;
+        if (static_cast<int>(h) == g || loop[h].empty() || ng.dot(normal(loop[h])) < cos_bend) continue;
+        std::vector<int> j;
+        if (!joined(g, static_cast<int>(h), j)) continue;
         const double s = skewness(j);
-        if (s < best_skew) best = static_cast<int>(h), best_skew = s, best_loop = j;
+        if (s < best_skew) best = static_cast<int>(h), best_skew = s, best_loop = std::move(j);
       }
       if (best < 0) {
         settled[g] = 1;

@@ -35,16 +35,19 @@ struct InterfaceFace {
 /// side's point they are, so that every cell around a point names it alike.
 std::vector<InterfaceFace> refine_interfaces(std::vector<InterfacePiece> pieces);
 
-/// Where two cells overlap on an interface only in a sliver, their face is
-/// small and far to the side of the line between their centroids: skewed, as
-/// checkMesh measures it. As BoundaryMerge does on the boundary, each face
-/// more skewed than merge.max_skewness is merged with an edge-adjacent face of
-/// the same two cells (across a bend of at most merge.feature_angle) while that
-/// lowers its skewness. The merged face is slightly warped: its fan moves a
-/// little volume from one cell to the other (the total is unchanged).
-/// centroid: by seed. Returns the number of merges.
-int merge_skewed_interface_faces(std::vector<InterfaceFace>& faces, const std::vector<Vec3>& centroid,
-                                 const BoundaryMerge& merge);
+/// The faces between the same two cells, joined where they share an edge:
+/// always where they are coplanar (a flat interface: one planar face per pair
+/// of cells, whatever the triangles under it); and, where two cells overlap
+/// only in a sliver, so that their face is small and far to the side of the
+/// line between their centroids (skewed, as checkMesh measures it), as
+/// BoundaryMerge does on the boundary: each face more skewed than
+/// merge.max_skewness is merged with the one (across a bend of at most
+/// merge.feature_angle) that lowers its skewness most, while one does. Such a
+/// face is slightly warped: its fan moves a little volume from one cell to
+/// the other (the total is unchanged). centroid: by seed. Returns the number
+/// of merges across bends.
+int merge_interface_faces(std::vector<InterfaceFace>& faces, const std::vector<Vec3>& centroid,
+                          const BoundaryMerge& merge);
 
 /// Inserts, into each face of a cell with interface faces, the points of
 /// those interface faces (its own cells' on either side) that lie inside one

@@ -22,6 +22,10 @@ MeshCheck check_mesh(const PolyMesh& mesh, double expected_volume, double rel_to
       problem("face " + std::to_string(f) + " has fewer than 3 distinct points");
     }
   }
+  std::vector<char> used(mesh.points.size(), 0);
+  for (int p : mesh.face_points) used[p] = 1;
+  r.unused_points = static_cast<int>(std::count(used.begin(), used.end(), 0));
+  if (r.unused_points > 0) problem(std::to_string(r.unused_points) + " points are used by no face");
   const auto faces = mesh.cell_faces();
   r.cell_volume.assign(mesh.cell_count(), 0);
   for (int c = 0; c < mesh.cell_count(); ++c) {
@@ -60,7 +64,7 @@ MeshCheck check_mesh(const PolyMesh& mesh, double expected_volume, double rel_to
     s << "cell volumes sum to " << r.total_volume << ", expected " << expected_volume;
     problem(s.str());
   }
-  r.valid = r.open_cells == 0 && r.bad_faces == 0 && r.inverted_cells == 0 && volume_ok;
+  r.valid = r.open_cells == 0 && r.bad_faces == 0 && r.inverted_cells == 0 && r.unused_points == 0 && volume_ok;
   return r;
 }
 

@@ -214,16 +214,16 @@ void check_methods(const std::string& domain, const std::string& field, int seed
 
 TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by each method") {
   // The paper's thin torus holds about four cells across its tube at N = 1000:
-  // every cell is a boundary cell or next to one, and the hierarchical result,
-  // polished, converges 1.2% above the exact method's (2.3% before Lloyd ran
-  // in the constant anisotropy's metric): the 1% of the regression issue is
-  // not met here. The torus as a volume of revolution (instead of TetGen's
-  // mesh of the same polyhedron) moved the exact and Levy-Liu runs, which
-  // sample their initial seeds in its tetrahedra, from 4.8838e-07 to
-  // 4.9568e-07: over sampling seeds 1-4 both VOIs end between 4.88e-07 and
-  // 5.04e-07 (medians 4.97e-07 and 4.98e-07). The hierarchical run, which
-  // samples the bounding box, kept its energy to 1e-6.
-  check_methods("torus:1,0.17", "constant", 1000, {4.9568051743154997e-07, 4.9568051995010651e-07, 4.9444028375069533e-07}, 1.02);
+  // every cell is a boundary cell or next to one. The torus as a volume of
+  // revolution (instead of TetGen's mesh of the same polyhedron) moved the
+  // exact and Levy-Liu runs, which sample their initial seeds in its
+  // tetrahedra, from 4.8838e-07 to 4.9568e-07: over sampling seeds 1-4 both
+  // VOIs end between 4.88e-07 and 5.04e-07 (medians 4.97e-07 and 4.98e-07),
+  // so the initial sampling alone moves the exact energy by 3%. The
+  // hierarchical run, which samples the bounding box, kept its energy to 1e-6:
+  // 0.9975 of the exact method's at seed 1 (1.012 of the old torus's), and
+  // below the median of seeds 1-4.
+  check_methods("torus:1,0.17", "constant", 1000, {4.9568051743154997e-07, 4.9568051995010651e-07, 4.9444028375069533e-07}, 1.01);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {

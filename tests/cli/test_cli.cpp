@@ -249,9 +249,20 @@ TEST_CASE("check finds non-conforming, wrongly oriented and open meshes and exit
     for (int y = 0; y < 3; ++y)
       for (int x = 0; x < 3; ++x) pts.push_back({0.5 * x, 0.5 * y, 1.0 * z});
   auto pid = [](int x, int y, int z) { return x + 3 * y + 9 * z; };
-  // Two conforming boxes side by side: valid.
+  // Two conforming boxes side by side, over the 3 x 2 x 2 points they use: valid.
+  std::vector<std::array<double, 3>> corners;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 3; ++x) corners.push_back({0.5 * x, 1.0 * y, 1.0 * z});
+  auto cid = [](int x, int y, int z) { return x + 3 * (y / 2) + 6 * z; };
+  CHECK(run("check " + write_file("two.vtu", polyhedra_vtu(corners, {box_faces(cid, 0, 1, 0, 2),
+                                                                     box_faces(cid, 1, 2, 0, 2)}))).code == 0);
+  // The same boxes over all the grid's points: the six at y = 0.5 are used by
+  // no face, which OpenFOAM's checkMesh fails too.
   const auto left = box_faces(pid, 0, 1, 0, 2), right = box_faces(pid, 1, 2, 0, 2);
-  CHECK(run("check " + write_file("two.vtu", polyhedra_vtu(pts, {left, right}))).code == 0);
+  const Outcome unused = run("check " + write_file("unused.vtu", polyhedra_vtu(pts, {left, right})));
+  CHECK(unused.code == 1);
+  CHECK(unused.out.find("6 points are used by no face") != std::string::npos);
   // The right box split in two along y: the left box's face x = 0.5 meets two
   // faces, a hanging interface: the boundary is not watertight.
   const auto low = box_faces(pid, 1, 2, 0, 1), high = box_faces(pid, 1, 2, 1, 2);

@@ -20,13 +20,13 @@ using test::write_file;
 
 namespace {
 
-// Two unit-height boxes side by side over a 3 x 3 x 2 grid of points.
+// Two unit-height boxes side by side over the 3 x 2 x 2 points they use.
 std::string two_boxes() {
   std::vector<std::array<double, 3>> pts;
   for (int z = 0; z < 2; ++z)
-    for (int y = 0; y < 3; ++y)
-      for (int x = 0; x < 3; ++x) pts.push_back({0.5 * x, 0.5 * y, 1.0 * z});
-  auto pid = [](int x, int y, int z) { return x + 3 * y + 9 * z; };
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 3; ++x) pts.push_back({0.5 * x, 1.0 * y, 1.0 * z});
+  auto pid = [](int x, int y, int z) { return x + 3 * (y / 2) + 6 * z; };
   return test::polyhedra_vtu(pts, {test::box_faces(pid, 0, 1, 0, 2), test::box_faces(pid, 1, 2, 0, 2)});
 }
 

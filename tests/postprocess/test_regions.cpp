@@ -73,14 +73,18 @@ TEST_CASE("a box in two regions meshed region by region is conforming across the
   const Meshed m = mesh_by_region(whole, {150, 400}, 5);
   check_regions(m, whole);
   int between = 0;
+  std::map<std::pair<int, int>, int> faces_of;
   for (int f = 0; f < m.mesh.face_count(); ++f) {
     if (m.mesh.neighbour[f] < 0) continue;
     const int a = m.mesh.cell_region[m.mesh.owner[f]], b = m.mesh.cell_region[m.mesh.neighbour[f]];
     if (a == b) continue;
     ++between;
     for (int k = 0; k < m.mesh.face_size(f); ++k) CHECK(m.mesh.points[m.mesh.face_begin(f)[k]].x() == Approx(1).margin(1e-12));
+    ++faces_of[{m.mesh.owner[f], m.mesh.neighbour[f]}];
   }
   CHECK(between > 30);
+  // The interface is flat: the pieces of two cells on its triangles are one face.
+  for (const auto& [pair, n] : faces_of) CHECK(n == 1);
 }
 TEST_CASE("three regions meeting along a line, and a faceted curved interface, are conforming") {
   SECTION("three regions of the unit cube grid") {

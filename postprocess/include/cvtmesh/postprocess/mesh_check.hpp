@@ -14,6 +14,7 @@ struct MeshCheck {
   int open_cells = 0;          ///< cells whose faces do not close up
   int bad_faces = 0;           ///< faces with < 3 points or repeated points
   int inverted_cells = 0;      ///< cells of non-positive volume
+  int unused_points = 0;       ///< points no face uses (checkMesh fails them)
   std::vector<std::string> problems;  ///< first few, human-readable
 };
 
