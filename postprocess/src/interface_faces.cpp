@@ -3,8 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <tuple>
 #include <unordered_map>
+#include <vector>
 
 #include "cvtmesh/engine/tolerances.hpp"
 #include "cvtmesh/postprocess/cell_geometry.hpp"
