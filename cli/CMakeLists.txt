@@ -1,5 +1,5 @@
 # The paper cases belong to the programs: linked in, not installed.
-add_library(cvtmesh_cases STATIC cases.cpp)
+add_library(cvtmesh_cases STATIC cases.cpp region_seeds.cpp)
 target_include_directories(cvtmesh_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cvtmesh_cases PUBLIC cvtmesh_engine)
 cvtmesh_compile_settings(cvtmesh_cases)

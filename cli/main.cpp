@@ -11,18 +11,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <optional>
-#include <sstream>
 
 #include "cases.hpp"
+#include "region_seeds.hpp"
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/levy_liu.hpp"
 #include "cvtmesh/engine/ovt.hpp"
 #include "cvtmesh/engine/parallel.hpp"
-#include "cvtmesh/engine/subdomain.hpp"
 #include "cvtmesh/io/atomic_file.hpp"
 #include "cvtmesh/io/openfoam_writer.hpp"
 #include "cvtmesh/io/polymesh_io.hpp"
@@ -124,55 +122,6 @@ void write_text(const std::string& path, const std::string& text) {
   f.commit();
 }
 
-// --seeds-per-region: one count for every region ("N"), one per region in
-// ascending order of id ("N1,N2,..."), or by id ("ID:N,ID:N,...").
-std::map<int, int> parse_region_seeds(const std::string& spec, const Domain& domain) {
-  auto fail = [&](const std::string& why) { throw InputError("--seeds-per-region '" + spec + "': " + why); };
-  auto count = [&](const std::string& s) {
-    std::size_t used = 0;
-    long long n = 0;
-    try {
-      n = std::stoll(s, &used);
-    } catch (const std::exception&) {
-      fail("'" + s + "' is not a number of seeds");
-    }
-    if (used != s.size() || n < 1 || n > 50000000) fail("'" + s + "' is not a number of seeds in 1..50,000,000");
-    return static_cast<int>(n);
-  };
-  const std::vector<int> ids = region_ids(domain);
-  std::vector<std::string> items;
-  std::stringstream ss(spec);
-  for (std::string item; std::getline(ss, item, ',');) items.push_back(item);
-  if (spec.empty() || spec.back() == ',') fail("empty item");
-  std::map<int, int> out;
-  if (items.size() == 1 && items[0].find(':') == std::string::npos) {
-    for (int id : ids) out[id] = count(items[0]);
-    return out;
-  }
-  const bool by_id = items[0].find(':') != std::string::npos;
-  if (!by_id && items.size() != ids.size())
-    fail(std::to_string(items.size()) + " counts for the " + std::to_string(ids.size()) + " regions of the domain");
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    const std::size_t colon = items[k].find(':');
-    if ((colon != std::string::npos) != by_id) fail("give every count with its region id, or none");
-    if (!by_id) {
-      out[ids[k]] = count(items[k]);
-      continue;
-    }
-    const std::string id = items[k].substr(0, colon);
-    std::size_t used = 0;
-    int region = 0;
-    try {
-      region = std::stoi(id, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (id.empty() || used != id.size()) fail("'" + id + "' is not a region id");
-    if (!out.emplace(region, count(items[k].substr(colon + 1))).second) fail("region " + id + " given twice");
-  }
-  return out;
-}
-
 int run(RunArgs a, const CLI::App& cmd) {
   if (!a.case_name.empty()) {
     const cli::Case& c = cli::find_case(a.case_name);
@@ -205,7 +154,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.ovt.max_seeds = a.refine_to;
   opt.method = parse_method(a.method);
   opt.seeds = a.seeds;
-  if (!a.seeds_per_region.empty()) opt.region_seeds = parse_region_seeds(a.seeds_per_region, domain);
+  if (!a.seeds_per_region.empty()) opt.region_seeds = cli::parse_region_seeds(a.seeds_per_region, domain);
   opt.threads = a.threads;
   opt.random_seed = a.seed;
   if (!a.seeds_in.empty()) {

@@ -200,18 +200,11 @@ struct Part {
 
 // Adds a part's hierarchical report to the run's.
 void add_hierarchical(Report& into, const Report& part) {
-  into.removed_seeds += part.removed_seeds;
-  into.bounding_box_seeds += part.bounding_box_seeds;
-  into.leaves += part.leaves;
-  into.merges += part.merges;
-  into.junction_seeds += part.junction_seeds;
-  into.leaf_iterations += part.leaf_iterations;
-  into.leaf_evaluations += part.leaf_evaluations;
-  into.merge_iterations += part.merge_iterations;
-  into.merge_evaluations += part.merge_evaluations;
-  into.polish_seeds += part.polish_seeds;
-  into.polish_iterations += part.polish_iterations;
-  into.polish_evaluations += part.polish_evaluations;
+  for (int Report::*count : {&Report::removed_seeds, &Report::bounding_box_seeds, &Report::leaves, &Report::merges,
+                             &Report::junction_seeds, &Report::leaf_iterations, &Report::leaf_evaluations,
+                             &Report::merge_iterations, &Report::merge_evaluations, &Report::polish_seeds,
+                             &Report::polish_iterations, &Report::polish_evaluations})
+    into.*count += part.*count;
   if (into.polish_status == Termination::Converged) into.polish_status = part.polish_status;
   if (into.status == Termination::Converged) into.status = part.status;
   auto add = [](auto& tally, const auto& more) {
