@@ -15,12 +15,12 @@ nlohmann::json evaluation_times(const Region& region, const Field& field, int p,
   std::vector<double> eval, delaunay, clipping;
   for (int r = 0; r < repeats; ++r) {
     eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));
-    delaunay.push_back(seconds([&] { delaunay_neighbours(seeds); }));
+    delaunay.push_back(seconds([&] { voronoi_diagram(seeds); }));
     const RestrictedDiagram rvd(region, seeds);
     clipping.push_back(seconds([&] {
-      parallel_for(seeds.size(), [&](std::size_t i) {
+      parallel_for(seeds.size(), [&](std::size_t k) {
         thread_local std::vector<ConvexCell> pieces;
-        rvd.cell(static_cast<int>(i), pieces);
+        rvd.cell(rvd.visit(k), pieces);
       });
     }));
   }

@@ -46,6 +46,28 @@ ConvexCell ConvexCell::tetrahedron(const std::array<Vec3, 4>& v,
   return c;
 }
 
+void ConvexCell::clear() {
+  vertex_.clear();
+  loop_.clear();
+  begin_.clear();
+  face_plane_.clear();
+  face_tag_.clear();
+  source_ = -1;
+}
+
+int ConvexCell::add_vertex(const Vec3& y) {
+  vertex_.push_back(y);
+  return static_cast<int>(vertex_.size()) - 1;
+}
+
+void ConvexCell::add_face(const int* loop, int n, const Plane& plane, PlaneTag tag) {
+  if (begin_.empty()) begin_.push_back(0);
+  loop_.insert(loop_.end(), loop, loop + n);
+  begin_.push_back(static_cast<int>(loop_.size()));
+  face_plane_.push_back(plane);
+  face_tag_.push_back(tag);
+}
+
 // Sutherland-Hodgman on every face; the new face closes the hole this leaves.
 // Vertices within a rounding tolerance of the plane are "on" it: kept as they
 // are, never duplicated by a crossing, so a cut through vertices or edges adds

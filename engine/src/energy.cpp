@@ -74,37 +74,6 @@ void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, 
   }
 }
 
-// Closed-form integrals over T = (v_0..v_3) for a uniform M, where every
-// component l_k(y) = (M (y - x_i))_k is affine: int_T l^n = |T| C_n h_n(z),
-// z_j = l(v_j), C_n = n! 3! / (n + 3)!, h_n the complete homogeneous symmetric
-// polynomial, and dh_n/dz_j = h_(n-1)(z, z_j) = sum_t z_j^t h_(n-1-t)(z).
-// Returns sum_f = E_T / |T| and dfdy[j] = dE_T/dv_j / |T| at fixed |T|; adds
-// int_T of the Hessian block of eq. (6) to *hessian if given.
-void uniform_tet(const Mat3& M, int p, const Vec3 w[4], double vol, double& sum_f, Vec3* dfdy, Mat3* hessian) {
-  const double cp = 6.0 / ((p + 1.0) * (p + 2.0) * (p + 3.0));
-  const double cp2 = 6.0 / ((p - 1.0) * p * (p + 1.0));
-  double h[33];  // h_0..h_p, p <= 32
-  sum_f = 0;
-  if (dfdy)
-    for (int j = 0; j < 4; ++j) dfdy[j].setZero();
-  for (int k = 0; k < 3; ++k) {
-    double z[4];
-    for (int j = 0; j < 4; ++j) z[j] = M.row(k).dot(w[j]);
-    h[0] = 1;
-    for (int n = 1; n <= p; ++n) h[n] = 0;
-    for (int j = 0; j < 4; ++j)
-      for (int n = 1; n <= p; ++n) h[n] += z[j] * h[n - 1];
-    sum_f += cp * h[p];
-    if (hessian) hessian->noalias() += (p * (p - 1) * cp2 * h[p - 2] * vol) * (M.row(k).transpose() * M.row(k));
-    if (!dfdy) continue;
-    for (int j = 0; j < 4; ++j) {
-      double dh = 0, zt = 1;
-      for (int t = 0; t < p; ++t, zt *= z[j]) dh += zt * h[p - 1 - t];
-      dfdy[j] += (cp * dh) * M.row(k).transpose();
-    }
-  }
-}
-
 // A cell's running sums: its integrals and the moments about the seed.
 struct CellSums {
   CellIntegrals out;
@@ -118,27 +87,6 @@ struct TetTerms {
   double sum_f = 0;
   Vec3 dfdy[4] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
 };
-
-// A uniform field: the exact moments of uniform_tet.
-void closed_form_tet(const FieldSample& field, int p, const Vec3& xi, const Vec3 t[4], double vol, bool gradient,
-                     bool second, CellSums& sums, TetTerms& terms) {
-  const Vec3 w[4] = {t[0] - xi, t[1] - xi, t[2] - xi, t[3] - xi};
-  const Vec3 sum_w = w[0] + w[1] + w[2] + w[3];
-  CellIntegrals& out = sums.out;
-  uniform_tet(field.M, p, w, vol, terms.sum_f, gradient ? terms.dfdy : nullptr, gradient ? &out.hessian : nullptr);
-  out.energy += vol * terms.sum_f;
-  out.volume += vol;
-  out.mass += vol * field.rho;
-  out.moment += (vol * field.rho) * (xi + 0.25 * sum_w);
-  sums.first_moment += (0.25 * vol) * sum_w;
-  if (second) {
-    Mat3 outer = sum_w * sum_w.transpose();
-    for (const Vec3& wj : w) outer.noalias() += wj * wj.transpose();
-    sums.second_moment += (vol / 20) * outer;
-  }
-  if (gradient)
-    for (int j = 0; j < 4; ++j) out.gradient -= vol * terms.dfdy[j];  // df/dx_i = -sum_j df/dt_j
-}
 
 // A varying field: the rule's points, with the field's derivative for df/dy.
 void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4], double vol,
@@ -203,16 +151,92 @@ void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, 
 // The tetrahedra (x_i, v_0, v_k, v_(k+1)) of each face's fan from x_i. A
 // uniform field is integrated exactly, so any decomposition gives the same
 // E_i, continuous in the seeds; this one has the fewest tetrahedra.
-// tet(v, t): v the piece's vertices t_1..t_3, t the tetrahedron (t_0 = x_i).
+// tet(v): v the piece's vertices t_1..t_3 of the tetrahedron (t_0 = x_i).
 template <class Tet>
-void for_each_fan_tet(const ConvexCell& piece, const Vec3& xi, Tet&& tet) {
+void for_each_fan_tet(const ConvexCell& piece, Tet&& tet) {
   for (int face = 0; face < piece.face_count(); ++face) {
     const int* loop = piece.face_begin(face);
     for (int k = 1; k + 1 < piece.face_size(face); ++k) {
       const int v[3] = {loop[0], loop[k], loop[k + 1]};
-      const Vec3 t[4] = {xi, piece.vertex(v[0]), piece.vertex(v[1]), piece.vertex(v[2])};
-      tet(v, t);
+      tet(v);
     }
+  }
+}
+
+// A piece on which M is uniform, integrated in closed form over the fan from
+// x_i. On T = (x_i, t_1, t_2, t_3) every component l_k(y) = (M (y - x_i))_k is
+// linear and vanishes at the apex, so with z_j = l_k(t_j):
+//   int_T l_k^n = |T| C_n h_n(z_1, z_2, z_3),  C_n = n! 3! / (n + 3)!,
+// h_n the complete homogeneous symmetric polynomial, and
+//   dh_n/dz_j = sum_t z_j^t h_(n-1-t)(z).
+// The derivatives are gathered by vertex in M's frame (dE/dz) and carried to
+// space once per vertex: dEdv[v] = M^T dE/dz_v + (the volume's share). With M
+// uniform, moving x_i with every vertex leaves E unchanged, so the explicit
+// dE/dx_i is minus the sum of the dEdv. Adds the Hessian block of eq. (6).
+void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p, const Vec3& xi, bool gradient,
+                   bool second, CellSums& sums, std::vector<Vec3>& dEdv) {
+  const Mat3& M = field.M;
+  const double cp = 6.0 / ((p + 1.0) * (p + 2.0) * (p + 3.0));
+  const double cp2 = 6.0 / ((p - 1.0) * p * (p + 1.0));
+  thread_local std::vector<Vec3> w, z, dz;  // by vertex: v - x_i, M (v - x_i), dE/dz
+  const int nv = piece.vertex_count();
+  w.resize(nv);
+  z.resize(nv);
+  for (int v = 0; v < nv; ++v) {
+    w[v] = piece.vertex(v) - xi;
+    z[v] = M * w[v];
+  }
+  if (gradient) {
+    dz.assign(nv, Vec3::Zero());
+    dEdv.assign(nv, Vec3::Zero());
+  }
+  CellIntegrals& out = sums.out;
+  Vec3 hessian_weight = Vec3::Zero();  // by component k: int p (p - 1) C l_k^(p-2)
+  double h[33];                        // h_0..h_p, p <= 32
+  for_each_fan_tet(piece, [&](const int t[3]) {
+    const Vec3 &wa = w[t[0]], &wb = w[t[1]], &wc = w[t[2]];
+    const Vec3 dvol_a = wb.cross(wc) / 6;  // d|T|/dt_1, as |T| = t_1 . (t_2 x t_3) / 6
+    const double vol = wa.dot(dvol_a);
+    double sum_f = 0;
+    Vec3 dh[3];
+    for (int k = 0; k < 3; ++k) {
+      const double zk[3] = {z[t[0]][k], z[t[1]][k], z[t[2]][k]};
+      h[0] = 1;
+      for (int n = 1; n <= p; ++n) h[n] = 0;
+      for (int j = 0; j < 3; ++j)
+        for (int n = 1; n <= p; ++n) h[n] += zk[j] * h[n - 1];
+      sum_f += cp * h[p];
+      if (!gradient) continue;
+      hessian_weight[k] += p * (p - 1) * cp2 * h[p - 2] * vol;
+      for (int j = 0; j < 3; ++j) {
+        double d = 0, zt = 1;
+        for (int n = 0; n < p; ++n, zt *= zk[j]) d += zt * h[p - 1 - n];
+        dh[j][k] = cp * d;
+      }
+    }
+    const Vec3 sum_w = wa + wb + wc;
+    out.energy += vol * sum_f;
+    out.volume += vol;
+    out.mass += vol * field.rho;
+    out.moment += (vol * field.rho) * (xi + 0.25 * sum_w);
+    sums.first_moment += (0.25 * vol) * sum_w;
+    if (second) {
+      Mat3 outer = sum_w * sum_w.transpose();
+      outer.noalias() += wa * wa.transpose() + wb * wb.transpose() + wc * wc.transpose();
+      sums.second_moment += (vol / 20) * outer;
+    }
+    if (!gradient) return;
+    const Vec3 dvol[3] = {dvol_a, wc.cross(wa) / 6, wa.cross(wb) / 6};
+    for (int j = 0; j < 3; ++j) {
+      dz[t[j]] += vol * dh[j];
+      dEdv[t[j]] += sum_f * dvol[j];
+    }
+  });
+  if (!gradient) return;
+  for (int k = 0; k < 3; ++k) out.hessian.noalias() += hessian_weight[k] * (M.row(k).transpose() * M.row(k));
+  for (int v = 0; v < nv; ++v) {
+    dEdv[v].noalias() += M.transpose() * dz[v];
+    out.gradient -= dEdv[v];
   }
 }
 
@@ -241,26 +265,12 @@ void add_uniform_pieces(CellSums& sums, int i, const std::vector<Vec3>& seeds, c
                         Vec3* cross) {
   thread_local std::vector<Vec3> dEdv;  // dE_i / dv by vertex of the piece
   thread_local VertexFaces faces;
-  const Vec3& xi = seeds[i];
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const ConvexCell& piece = pieces[k];
-    const FieldSample& sample = sample_of(k);
-    if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
-    Vec3 own = Vec3::Zero();  // the apex's share of dE_i/dx_i
-    for_each_fan_tet(piece, xi, [&](const int v[3], const Vec3 t[4]) {
-      const double vol = tet_volume(t[0], t[1], t[2], t[3]);
-      TetTerms terms;
-      closed_form_tet(sample, p, xi, t, vol, gradient, second, sums, terms);
-      if (!gradient) return;
-      Vec3 dv[3];
-      volume_gradient(t, dv);
-      own += vol * terms.dfdy[0] - terms.sum_f * (dv[0] + dv[1] + dv[2]);
-      for (int j = 0; j < 3; ++j) dEdv[v[j]] += vol * terms.dfdy[j + 1] + terms.sum_f * dv[j];
-    });
+    uniform_piece(piece, sample_of(k), p, seeds[i], gradient, second, sums, dEdv);
     if (!gradient) continue;
     faces.build(piece);
     add_vertex_terms(piece, faces, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
-    sums.out.gradient += own;
   }
 }
 
@@ -293,11 +303,8 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
   if (derivatives_ == Derivatives::Total && isotropic_scale_ > 0) {
     // f = s |y - x_i|^2 is continuous across bisectors, so the facet terms of
     // Proposition 1 cancel in the sum: dE/dx_i = 2 s int (x_i - y), eq. (3).
-    for (const ConvexCell& piece : pieces)
-      for_each_fan_tet(piece, xi, [&](const int*, const Vec3 t[4]) {
-        TetTerms terms;
-        closed_form_tet(at_seed, p_, xi, t, tet_volume(t[0], t[1], t[2], t[3]), false, second, sums, terms);
-      });
+    thread_local std::vector<Vec3> unused;
+    for (const ConvexCell& piece : pieces) uniform_piece(piece, at_seed, p_, xi, false, second, sums, unused);
     sums.out.gradient = -2 * isotropic_scale_ * sums.first_moment;
     sums.out.hessian = 2 * isotropic_scale_ * sums.out.volume * Mat3::Identity();  // eq. (6)
     return finish(sums, xi, second);

@@ -13,10 +13,11 @@ Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::v
   ev.cell.resize(n);
   ev.gradient.resize(n);
   std::vector<Vec3> cross(nb.index.size());  // dE_i/dx_k, laid out as the adjacency
-  parallel_for(n, [&](std::size_t i) {
+  parallel_for(n, [&](std::size_t k) {
     thread_local std::vector<ConvexCell> pieces;
-    rvd.cell(static_cast<int>(i), pieces);
-    ev.cell[i] = energy.integrate(static_cast<int>(i), seeds, pieces, nb, cross.data() + nb.offset[i]);
+    const int i = rvd.visit(k);
+    rvd.cell(i, pieces);
+    ev.cell[i] = energy.integrate(i, seeds, pieces, nb, cross.data() + nb.offset[i]);
   });
   for (int i = 0; i < n; ++i) {
     ev.energy += ev.cell[i].energy;

@@ -1,6 +1,8 @@
 #include "cvtmesh/engine/rvd.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <stdexcept>
 
 #include "cvtmesh/engine/error.hpp"
@@ -8,20 +10,35 @@
 
 namespace cvtmesh {
 
+namespace {
+VoronoiDiagram diagram_of(const std::vector<Vec3>& seeds, const std::optional<PowerSites>& power) {
+  if (power) return {regular_neighbours(*power), {}};
+  return voronoi_diagram(seeds);
+}
+}  // namespace
+
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Cutting cutting)
-    : RestrictedDiagram(region, seeds, delaunay_neighbours(seeds), cutting) {}
+    : RestrictedDiagram(region, seeds, voronoi_diagram(seeds), cutting) {}
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds,
                                      std::optional<PowerSites> power, Cutting cutting)
-    : RestrictedDiagram(region, seeds, power ? regular_neighbours(*power) : delaunay_neighbours(seeds), cutting,
-                        power) {}
+    : RestrictedDiagram(region, seeds, diagram_of(seeds, power), cutting, power) {}
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, const CellEnergy& energy)
     : RestrictedDiagram(region, seeds, energy.power_sites(seeds), energy.cutting()) {}
 
 RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours,
                                      Cutting cutting, std::optional<PowerSites> power)
-    : region_(region), seeds_(seeds), power_(std::move(power)), neighbours_(std::move(neighbours)), cutting_(cutting) {
+    : RestrictedDiagram(region, seeds, VoronoiDiagram{std::move(neighbours), {}}, cutting, std::move(power)) {}
+
+RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, VoronoiDiagram diagram,
+                                     Cutting cutting, std::optional<PowerSites> power)
+    : region_(region),
+      seeds_(seeds),
+      power_(std::move(power)),
+      neighbours_(std::move(diagram.neighbours)),
+      dual_(std::move(diagram.vertices)),
+      cutting_(cutting) {
   if (power_ && power_->point.size() != seeds.size()) throw std::logic_error("a power diagram needs one site per seed");
   if (cutting_ == Cutting::Tetrahedra && region_.is_box())
     throw InputError("cells can be cut by VOI tetrahedra only in a tetrahedral VOI, not in a box region");
@@ -36,6 +53,7 @@ RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec
     big.hi += Vec3::Constant(margin);
     start_ = ConvexCell::box(big);
   }
+  start_diagonal_ = start_.bounding_box().diagonal();
 }
 
 // Cuts `start` by the bisectors of seed i's Delaunay neighbours, nearest
@@ -67,6 +85,87 @@ ConvexCell RestrictedDiagram::voronoi_cell(int i, const ConvexCell& start) const
     if (cut == ClipResult::Clipped) r2 = radius2();
   }
   return cell;
+}
+
+// Reads seed i's Voronoi cell off its Delaunay star, then cuts it by the
+// planes of the polytope every cell is cut from (most cells lie inside it).
+// Tetrahedron (v0, v1, v2, v3) is positively oriented; with i = v_m and
+// (i, a, b, c) an even permutation of it, the Voronoi face of edge (i, a)
+// runs from this tetrahedron's circumcentre to that of the next tetrahedron
+// (i, a, c, .) counter-clockwise seen from a, and likewise for b and c. Each
+// face's loop is chained from these arcs. False (the cell is then clipped)
+// if a loop does not close.
+bool RestrictedDiagram::read_cell(int i, ConvexCell& cell) const {
+  static constexpr int other[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  struct Arc {
+    int face, from, to, vertex;  // faces by their place among the neighbours, vertex by its place in the star
+  };
+  thread_local std::vector<Arc> arc, by_face;
+  thread_local std::vector<int> first, fill, loop, vertex_id;
+  thread_local std::vector<int> face_of;  // by seed: its face in this cell, -1 elsewhere
+  const int* nb = neighbours_.begin(i);
+  const int nn = neighbours_.count(i);
+  if (face_of.size() < seeds_.size()) face_of.assign(seeds_.size(), -1);
+  for (int f = 0; f < nn; ++f) face_of[nb[f]] = f;
+  cell.clear();
+  arc.clear();
+  const int* star = dual_.star_begin(i);
+  const int ns = static_cast<int>(dual_.star_end(i) - star);
+  bool complete = true;
+  for (int s = 0; s < ns; ++s) {
+    const auto& v = dual_.tetrahedron[star[s]];
+    const int m = v[0] == i ? 0 : v[1] == i ? 1 : v[2] == i ? 2 : 3;
+    const int a = face_of[v[other[m][0]]], b = face_of[v[other[m][1]]], c = face_of[v[other[m][2]]];
+    complete &= a >= 0 && b >= 0 && c >= 0;
+    arc.push_back({a, b, c, s});
+    arc.push_back({b, c, a, s});
+    arc.push_back({c, a, b, s});
+  }
+  for (int f = 0; f < nn; ++f) face_of[nb[f]] = -1;
+  if (!complete) return false;
+  // Arcs grouped by face (a counting sort), then each face's loop chained
+  // from its arc of least `from`, and vertices numbered as the loops meet
+  // them: the cell does not depend on the order of the star.
+  first.assign(nn + 1, 0);
+  for (const Arc& a : arc) ++first[a.face + 1];
+  for (int f = 0; f < nn; ++f) first[f + 1] += first[f];
+  fill.assign(first.begin(), first.end() - 1);
+  by_face.resize(arc.size());
+  for (const Arc& a : arc) by_face[fill[a.face]++] = a;
+  vertex_id.assign(ns, -1);
+  const Vec3& xi = seeds_[i];
+  for (int f = 0; f < nn; ++f) {
+    const Arc* begin = by_face.data() + first[f];
+    const Arc* end = by_face.data() + first[f + 1];
+    const int n = static_cast<int>(end - begin);
+    if (n < 3) return false;
+    loop.clear();
+    const Arc* start = std::min_element(begin, end, [](const Arc& x, const Arc& y) { return x.from < y.from; });
+    const Arc* a = start;
+    for (int k = 0; k < n; ++k) {
+      int& id = vertex_id[a->vertex];
+      if (id < 0) id = cell.add_vertex(dual_.vertex[star[a->vertex]]);
+      loop.push_back(id);
+      const int to = a->to;
+      a = std::find_if(begin, end, [&](const Arc& x) { return x.from == to; });
+      if (a == end) return false;
+    }
+    if (a != start) return false;
+    cell.add_face(loop.data(), n, bisector(xi, seeds_[nb[f]]), PlaneTag::bisector(nb[f]));
+  }
+  double r2 = 0;
+  for (int v = 0; v < cell.vertex_count(); ++v) r2 = std::max(r2, (cell.vertex(v) - xi).squaredNorm());
+  const double r = std::sqrt(r2);
+  // Vertices far outside the region (the circumcentres of nearly flat
+  // tetrahedra, as in a thin plate) would cost the cuts by its walls their
+  // precision: such a cell is clipped from the region instead.
+  if (r > start_diagonal_) return false;
+  for (int f = 0; f < start_.face_count(); ++f) {
+    const Plane& wall = start_.face_plane(f);
+    if (wall.eval(xi) + wall.n.norm() * r < 0) continue;  // the cell's ball lies inside
+    if (cell.clip(wall, start_.face_tag(f)) == ClipResult::Vanished) break;
+  }
+  return true;
 }
 
 // Cuts `start` by the power bisectors of every power neighbour of site i (a
@@ -131,7 +230,11 @@ void RestrictedDiagram::split_by_tetrahedra(const ConvexCell& c, std::vector<Con
 
 void RestrictedDiagram::cell(int i, std::vector<ConvexCell>& pieces) const {
   pieces.clear();
-  ConvexCell c = power_ ? power_cell(i, start_) : voronoi_cell(i, start_);
+  ConvexCell c;
+  if (power_)
+    c = power_cell(i, start_);
+  else if (!dual_.readable(i) || !read_cell(i, c))
+    c = voronoi_cell(i, start_);
   if (c.empty()) return;
   if (cutting_ == Cutting::Tetrahedra) return split_by_tetrahedra(c, pieces);
   if (region_.is_box() || region_.domain->is_convex()) {

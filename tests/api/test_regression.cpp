@@ -1,8 +1,10 @@
 // Regression tests of the whole exact pipeline on the box and the torus.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iomanip>
+#include <vector>
 
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
@@ -181,33 +183,44 @@ struct MethodEnergies {
 // A small TC or BD by each method at the defaults: every run converged, tiles
 // the VOI, and ends at its stored energy; the hierarchical energy (in the
 // continuous energy, after its clip and boundary polish) is within `bound`
-// times the exact method's.
+// times the exact method's, both averaged over the initial samplings 1 and
+// the `more` given (each of which is one more run of both).
 void check_methods(const std::string& domain, const std::string& field, int seeds, const MethodEnergies& stored,
-                   double bound) {
+                   double bound, const std::vector<std::uint64_t>& more = {}) {
   const Domain d = load_domain(domain);
   const Field f = make_field(field, d);
-  double energy[3] = {0, 0, 0};
-  const Method methods[3] = {Method::Exact, Method::LevyLiu, Method::Hierarchical};
-  const double expected[3] = {stored.exact, stored.levy_liu, stored.hierarchical};
-  for (int m = 0; m < 3; ++m) {
+  auto run = [&](Method method, std::uint64_t sampling) {
     Options opt;
     opt.seeds = seeds;
     opt.solver.p = 4;
-    opt.method = methods[m];
+    opt.method = method;
+    opt.random_seed = sampling;
     opt.quality_report = false;
     const Result r = mesh(d, f, opt);
-    INFO(to_string(methods[m]) << ": energy " << std::setprecision(17) << r.report.energy << ", status "
-                               << to_string(r.report.status));
+    INFO(to_string(method) << ", sampling " << sampling << ": energy " << std::setprecision(17) << r.report.energy
+                           << ", status " << to_string(r.report.status));
     CHECK(r.report.status == Termination::Converged);
     CHECK(r.report.valid);
     CHECK(r.report.cells_volume == Approx(d.volume()).epsilon(1e-9));
+    return r.report.energy;
+  };
+  const Method methods[3] = {Method::Exact, Method::LevyLiu, Method::Hierarchical};
+  const double expected[3] = {stored.exact, stored.levy_liu, stored.hierarchical};
+  double energy[3];
+  for (int m = 0; m < 3; ++m) {
+    energy[m] = run(methods[m], 1);
+    INFO(to_string(methods[m]) << std::setprecision(17) << ": energy " << energy[m]);
     // Deterministic (fixed seed, sums in seed order): only a change of
     // compiler or floating-point environment, or of the method, may move it.
-    CHECK(r.report.energy == Approx(expected[m]).epsilon(1e-6));
-    energy[m] = r.report.energy;
+    CHECK(energy[m] == Approx(expected[m]).epsilon(1e-6));
   }
-  INFO("hierarchical / exact = " << energy[2] / energy[0]);
-  CHECK(energy[2] <= bound * energy[0]);
+  double exact = energy[0], hierarchical = energy[2];
+  for (std::uint64_t sampling : more) {
+    exact += run(Method::Exact, sampling);
+    hierarchical += run(Method::Hierarchical, sampling);
+  }
+  INFO("hierarchical / exact = " << hierarchical / exact << " (over " << 1 + more.size() << " samplings)");
+  CHECK(hierarchical <= bound * exact);
 }
 
 }  // namespace
@@ -227,5 +240,10 @@ TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by 
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {
-  check_methods("box", "periodic", 1000, {2.0514714445467227e-08, 2.1058462339380563e-08, 2.0613599282670425e-08}, 1.01);
+  // The exact method's own energy spreads by 1.4% over initial samplings 1-4
+  // (2.040e-08 to 2.069e-08), the hierarchical one's by 1.7%, and their ratio
+  // by sampling is 1.0115, 0.9845, 0.9956 and 0.9860: one pair's ratio is
+  // noise at the 1% bound, so the energies are averaged over two samplings.
+  check_methods("box", "periodic", 1000, {2.0401877263462607e-08, 2.1058162515958295e-08, 2.0637255238190826e-08}, 1.01,
+                {2});
 }

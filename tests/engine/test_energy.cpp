@@ -130,6 +130,25 @@ TEST_CASE("energy evaluation does not depend on the thread count") {
 }
 
 
+TEST_CASE("energy and gradient do not depend on the thread count where the triangulation is built in parallel") {
+  // 25,000 seeds: above the size from which CGAL inserts them concurrently,
+  // which leaves tetrahedra and their corners in an order that varies.
+  const Box b;
+  const Field field = make_field("constant", make_cube_grid(2));
+  const std::vector<Vec3> seeds = sample_seeds(b, field, 25000, 29);
+  Evaluation one;
+  {
+    ThreadLimit limit(1);
+    one = evaluate(Region::of_box(b), LpEnergy(field, 4), seeds);
+  }
+  ThreadLimit limit(2);
+  for (int run = 0; run < 2; ++run) {
+    const Evaluation two = evaluate(Region::of_box(b), LpEnergy(field, 4), seeds);
+    CHECK(two.energy == one.energy);
+    CHECK(two.gradient == one.gradient);
+  }
+}
+
 TEST_CASE("the gradient is that of the computed energy for every built-in field and domain, at random seeds") {
   for (const NamedDomain& d : gradient_domains()) {
     const Region region = Region::voi(d.domain);

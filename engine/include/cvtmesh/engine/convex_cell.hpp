@@ -37,6 +37,13 @@ class ConvexCell {
   /// A positively oriented tetrahedron; face k is opposite vertex k.
   static ConvexCell tetrahedron(const std::array<Vec3, 4>& v, const std::array<PlaneTag, 4>& face_tag);
 
+  /// Building a cell face by face (a Voronoi cell read off its Delaunay star):
+  /// start from an empty cell, add its vertices, then each face's loop,
+  /// counter-clockwise seen from outside.
+  void clear();
+  int add_vertex(const Vec3& y);
+  void add_face(const int* loop, int n, const Plane& plane, PlaneTag tag);
+
   /// Keeps the part where plane.eval(y) <= 0; the new face carries `tag`.
   ClipResult clip(const Plane& plane, PlaneTag tag);
 

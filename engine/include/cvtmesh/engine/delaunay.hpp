@@ -26,6 +26,34 @@ struct Neighbours {
 /// seeds: N points. Returns the Delaunay neighbours of each seed.
 Neighbours delaunay_neighbours(const std::vector<Vec3>& seeds);
 
+/// The vertices of the Voronoi diagram, from which a seed's cell is read off
+/// the triangulation instead of being cut from the VOI by every neighbour's
+/// bisector: vertex t is the circumcentre of finite tetrahedron t, and the
+/// star of seed i lists the tetrahedra incident to it. A seed whose cell is
+/// not read off its star is marked `clip`: seeds on the convex hull of the
+/// seeds (their cells are unbounded), duplicates, and the seeds of
+/// tetrahedra whose circumcentre is within rounding of an adjacent one's
+/// (cospherical seeds, as on a lattice), where clipping merges the two
+/// vertices into one.
+struct VoronoiVertices {
+  std::vector<std::array<int, 4>> tetrahedron;  // positively oriented, seed indices
+  std::vector<Vec3> vertex;
+  std::vector<int> offset, star;
+  std::vector<char> clip;
+  std::vector<int> order;  // every seed once: those of the triangulation spatially sorted, then duplicates
+  bool empty() const { return vertex.empty(); }
+  bool readable(int i) const { return !empty() && !clip[i]; }
+  const int* star_begin(int i) const { return star.data() + offset[i]; }
+  const int* star_end(int i) const { return star.data() + offset[i + 1]; }
+};
+
+/// The Delaunay neighbours and the Voronoi vertices of one triangulation.
+struct VoronoiDiagram {
+  Neighbours neighbours;
+  VoronoiVertices vertices;
+};
+VoronoiDiagram voronoi_diagram(const std::vector<Vec3>& seeds);
+
 /// The neighbours and the finite tetrahedra (seed indices) of one triangulation.
 struct Triangulation {
   Neighbours neighbours;

@@ -34,6 +34,10 @@ class RestrictedDiagram {
   /// neighbours, or the regular neighbours of `power`.
   RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Neighbours neighbours,
                     Cutting cutting = Cutting::Boundary, std::optional<PowerSites> power = std::nullopt);
+  /// With the seeds' Voronoi diagram already computed (its cells are read off
+  /// the triangulation where they can be).
+  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, VoronoiDiagram diagram,
+                    Cutting cutting = Cutting::Boundary, std::optional<PowerSites> power = std::nullopt);
   /// The power diagram of `power` (one site per seed) if given, else the seeds' Voronoi diagram.
   RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, std::optional<PowerSites> power,
                     Cutting cutting = Cutting::Boundary);
@@ -50,12 +54,17 @@ class RestrictedDiagram {
   }
   const std::optional<PowerSites>& power_sites() const { return power_; }
 
+  /// The k-th seed in an order that visits neighbouring cells together
+  /// (faster, same cells): loops over every cell go k = 0..size()-1.
+  int visit(std::size_t k) const { return dual_.order.empty() ? static_cast<int>(k) : dual_.order[k]; }
+
   /// The pieces of seed i's restricted cell; empty where the cell vanished.
   /// Thread-safe: cells are independent.
   void cell(int i, std::vector<ConvexCell>& pieces) const;
 
  private:
   ConvexCell voronoi_cell(int i, const ConvexCell& start) const;
+  bool read_cell(int i, ConvexCell& cell) const;
   ConvexCell power_cell(int i, const ConvexCell& start) const;
   bool touches_boundary(const ConvexCell& cell) const;
   void split_by_tetrahedra(const ConvexCell& cell, std::vector<ConvexCell>& pieces) const;
@@ -64,8 +73,10 @@ class RestrictedDiagram {
   const std::vector<Vec3>& seeds_;
   std::optional<PowerSites> power_;
   Neighbours neighbours_;
+  VoronoiVertices dual_;  // empty for a power diagram or given neighbours only
   Cutting cutting_;
   ConvexCell start_;  // the polytope every cell is cut from
+  double start_diagonal_ = 0;
 };
 
 }  // namespace cvtmesh

@@ -7,6 +7,13 @@ namespace cvtmesh::tol {
 /// counts as lying on it: clipping keeps it and creates no sliver vertex.
 constexpr double clip_rel = 1e-12;
 
+/// Two adjacent Voronoi vertices closer than this fraction of the seeds'
+/// reach (largest coordinate plus extent) are taken for one: their cells are
+/// clipped, which merges them, rather than read off the triangulation. It is
+/// far above the distance at which clipping merges vertices (about 2 clip_rel
+/// of the largest coordinate), so that both ways give a cell the same vertices.
+constexpr double dual_vertex_rel = 1e-9;
+
 /// Boundary triangles closer than this fraction of the domain diagonal to a
 /// Voronoi cell are treated as touching it (the cell is clipped by the VOI).
 constexpr double touch_rel = 1e-10;
