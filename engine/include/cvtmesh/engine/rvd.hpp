@@ -1,7 +1,10 @@
 // The restricted Voronoi diagram: each seed's cell intersected with a Region,
 // computed cell by cell (each an independent job) as convex pieces.
 //
-// - Box region, or convex VOI: the region polytope cut by the seed's bisectors
+// A seed's Voronoi cell is read off its Delaunay star where it can be (then
+// cut by the region's planes), else cut from the region by its neighbours'
+// bisectors (read_cell says when).
+// - Box region, or convex VOI: the Voronoi cell within the region polytope
 //   (one piece).
 // - General VOI: the Voronoi cell is computed in an enlarged bounding box; if
 //   no boundary triangle touches it, it lies wholly inside (one piece) or
