@@ -8,6 +8,7 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/profile_mesh.cpp
   src/revolution.cpp
   src/builtin_domains.cpp
+  src/induced_norm.cpp
   src/field.cpp
   src/delaunay.cpp
   src/regular.cpp

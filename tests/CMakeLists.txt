@@ -22,6 +22,7 @@ cvtmesh_test(test_engine
   engine/test_domain.cpp
   engine/test_subdomain.cpp
   engine/test_rvd.cpp
+  engine/test_field.cpp
   engine/test_energy.cpp
   engine/test_levy_liu.cpp
   engine/test_ovt.cpp

@@ -411,6 +411,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
     const std::unique_ptr<EnergyModel> model = model_in(domain);
     Result out = run_pipeline(domain, {Part{&domain, model.get(), options.seeds}}, nullptr, field, with_falloff, options);
     out.report.field = field.name();
+    out.report.normalisation = to_string(field.normalisation());
     return out;
   }
   const std::vector<SubDomain> regions = region_parts(domain, options);
@@ -422,6 +423,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   }
   Result out = run_pipeline(domain, parts, &regions, field, with_falloff, options);
   out.report.field = field.name();
+  out.report.normalisation = to_string(field.normalisation());
   return out;
 }
 

@@ -16,6 +16,7 @@ std::string report_json(const Report& r) {
   j["energy_model"] = r.energy_model;
   j["domain"] = r.domain;
   j["field"] = r.field;
+  if (r.energy_model != "ovt") j["normalisation"] = r.normalisation;
   j["seeds"] = r.seeds;
   j["cells"] = r.cells;
   j["p"] = r.p;

@@ -103,12 +103,14 @@ void clip_to_cells(Vector& d, const Evaluation& ev) {
 }
 
 // Strong Wolfe line search. phi(alpha) evaluates at x + alpha d and returns the
-// evaluation; the accepted one is returned in `accepted`.
+// evaluation; the accepted one is returned in `accepted`. The first trial is
+// alpha0; steps too short for the curvature test are doubled from there.
 struct LineSearch {
   const Objective& objective;
   const Vector& x;
   const Vector& d;
   double f0, df0;
+  double alpha0 = 1;
   int evaluations = 0;
   static constexpr double c1 = 1e-4, c2 = 0.9, alpha_max = 2;  // with clip_to_cells: two cell sizes at most
 
@@ -131,7 +133,7 @@ struct LineSearch {
   // Returns false when no step decreased the energy.
   bool run(Point& accepted) {
     Point prev{0, f0, df0, {}};
-    double alpha = 1;
+    double alpha = alpha0;
     for (int i = 0; i < 20; ++i) {
       Point cur = eval(alpha);
       if (!armijo(cur) || (i > 0 && cur.f >= prev.f)) return zoom(std::move(prev), std::move(cur), accepted);
@@ -225,6 +227,7 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
   std::deque<std::pair<Vector, Vector>> pairs;  // (s, y), newest last
   result.status = Termination::MaxIterations;
   ConvergenceTest test{options, step_tolerance, gradient_norm(g), {ev.energy}};
+  double last_decrease = 0;  // of the energy, by the last accepted step
   for (int it = 1; it <= options.max_iterations; ++it) {
     if (g.squaredNorm() == 0) {
       result.status = Termination::Converged;
@@ -258,7 +261,12 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
       constrain(d);
       df0 = g.dot(d);
     }
-    LineSearch ls{objective, x, d, ev.energy, df0};
+    // The first trial step expects the previous iteration's decrease along a
+    // quadratic (Nocedal and Wright, eq. 3.60), capped at the full step: the
+    // block preconditioner does not scale the direction to the energy's
+    // curvature, and a full step that overshoots costs an evaluation.
+    const double alpha0 = last_decrease > 0 ? std::min(1.0, 1.01 * 2 * last_decrease / -df0) : 1.0;
+    LineSearch ls{objective, x, d, ev.energy, df0, alpha0};
     LineSearch::Point accepted;
     const bool ok = ls.run(accepted);
     result.evaluations += ls.evaluations;
@@ -277,6 +285,7 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
     }
     x += step;
     g = std::move(g_new);
+    last_decrease = ev.energy - accepted.ev.energy;
     ev = std::move(accepted.ev);
     const bool refresh = ev.topology != h0_topology;
     if (refresh) {  // the preconditioner (eq. 6)

@@ -6,6 +6,7 @@
 
 #include "cvtmesh/engine/cubature.hpp"
 #include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/engine/induced_norm.hpp"
 
 namespace cvtmesh {
 
@@ -97,23 +98,34 @@ FieldSample Field::evaluate(const Vec3& y, int p) const {
     return s;
   }
   const Vec3 mu = mu_(y);
-  const double scale = (s.rho == 1.0 ? 1.0 : root(s.rho, p)) / mu.maxCoeff();  // eq. (10)
-  s.M = (scale * mu).asDiagonal() * frame_(y);
+  const Mat3 DP = mu.asDiagonal() * frame_(y);
+  const double norm = normalisation_ == Normalisation::InducedNorm ? induced_norm(DP, p).value : mu.maxCoeff();
+  s.M = ((s.rho == 1.0 ? 1.0 : root(s.rho, p)) / norm) * DP;  // eq. (10)
   return s;
 }
 
 FieldJet Field::jet(const Vec3& y, int p) const {
   FieldJet j;
   if (frame_jet_) {
-    // M = s D P / max mu, s = rho^(1/p): dM = (ds D P + s D dP) / max mu, ds = s grad(rho) / (p rho).
+    // M = s D P / N, s = rho^(1/p), N = ||D P||: dM = (ds D P + s D dP) / N - M dN / N,
+    // ds = s grad(rho) / (p rho); dN = 0 for max mu, else its envelope derivative.
     const FrameJet f = frame_jet_(y);
     j.value.rho = rho_(y);
-    const Mat3 D = (root(j.value.rho, p) / constant_mu_.maxCoeff() * constant_mu_).asDiagonal();
-    j.value.M = D * f.P;
+    const Mat3 DP = constant_mu_.asDiagonal() * f.P;
+    double norm = constant_mu_.maxCoeff();
+    std::array<double, 3> dnorm{0, 0, 0};
+    if (normalisation_ == Normalisation::InducedNorm) {
+      const InducedNorm n = induced_norm(DP, p);
+      norm = n.value;
+      for (int m = 0; m < 3; ++m) dnorm[m] = induced_norm_derivative(DP, n, constant_mu_.asDiagonal() * f.dP[m], p);
+    }
+    const double scale = root(j.value.rho, p) / norm;
+    j.value.M = scale * DP;
     check(j.value, y);
     const Vec3 g = grad_rho_(y);
     if (!g.allFinite()) reject(y, "the density's gradient is not finite");
-    for (int m = 0; m < 3; ++m) j.dM[m] = D * (f.dP[m] + f.P * (g[m] / (p * j.value.rho)));
+    for (int m = 0; m < 3; ++m)
+      j.dM[m] = scale * constant_mu_.asDiagonal() * f.dP[m] + j.value.M * (g[m] / (p * j.value.rho) - dnorm[m] / norm);
     return j;
   }
   j.value = sample(y, p);
@@ -136,6 +148,22 @@ FieldJet Field::jet(const Vec3& y, int p) const {
     }
     if (!g.allFinite()) reject(y, "the density's gradient is not finite");
     for (int m = 0; m < 3; ++m) j.dM[m] = j.value.M * (g[m] / (p * j.value.rho));
+    return j;
+  }
+  if (frame_ && normalisation_ == Normalisation::InducedNorm) {
+    // M = s A / N(A), A = D P, s = rho^(1/p): A and s differenced, and N's
+    // derivative by the envelope theorem, so that the norm is solved once.
+    const Mat3 A = mu_(y).asDiagonal() * frame_(y);
+    const InducedNorm n = induced_norm(A, p);
+    const double s = root(j.value.rho, p);
+    for (int m = 0; m < 3; ++m) {
+      Vec3 a = y, b = y;
+      a[m] += h;
+      b[m] -= h;
+      const Mat3 dA = (mu_(a).asDiagonal() * frame_(a) - mu_(b).asDiagonal() * frame_(b)) / (a[m] - b[m]);
+      const double ds = (root(density(a), p) - root(density(b), p)) / (a[m] - b[m]);
+      j.dM[m] = (ds * A + s * dA) / n.value - j.value.M * (induced_norm_derivative(A, n, dA, p) / n.value);
+    }
     return j;
   }
   for (int m = 0; m < 3; ++m) {
@@ -318,6 +346,14 @@ Field make_field(const std::string& spec, const Domain& domain) {
   f.set_length_scale(domain.diagonal() > 0 ? domain.diagonal() : 1.0);
   return f;
 }
+
+Normalisation parse_normalisation(const std::string& name) {
+  if (name == "max") return Normalisation::MaxMagnitude;
+  if (name == "pnorm") return Normalisation::InducedNorm;
+  throw InputError("unknown normalisation '" + name + "' (expected max or pnorm)");
+}
+
+const char* to_string(Normalisation n) { return n == Normalisation::InducedNorm ? "pnorm" : "max"; }
 
 double seed_density(const Field& field, const Vec3& y, int p) {
   return std::pow(std::abs(field.sample(y, p).M.determinant()), static_cast<double>(p) / (p + 3));

@@ -56,12 +56,15 @@ void check_run(const Result& r, const Domain& d) {
 // then Lloyd in the metric of the uniform anisotropy (4.6732096255727443e-06 before),
 // then the torus tetrahedralised as a volume of revolution instead of by
 // TetGen (the same polyhedron, other initial seeds: 0.000145664566271563
-// before, +0.27% after 15 iterations).
+// before, +0.27% after 15 iterations), then the line search's first trial
+// step taken from the previous decrease instead of the full step (steps no
+// longer than the overshooting full ones: after 15 iterations the box is
+// +0.5% from 4.4406614849197102e-06, the torus +0.06% from 0.00014606442008440658).
 // Tolerance 1e-6 relative: the pipeline is deterministic (fixed seed, sums in
 // seed order), so only a change of compiler or of floating-point environment
 // may move it, and such a change should be looked at.
-constexpr double REGRESSION_BOX_ENERGY = 4.4406614849197102e-06;
-constexpr double REGRESSION_TORUS_ENERGY = 0.00014606442008440658;
+constexpr double REGRESSION_BOX_ENERGY = 4.4617721823683411e-06;
+constexpr double REGRESSION_TORUS_ENERGY = 0.0001461518870552182;
 
 // Runs the stored case and compares its final energy with the stored value.
 void check_regression(const std::string& domain, const std::string& field, double stored) {
@@ -233,10 +236,11 @@ TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by 
   // tetrahedra, from 4.8838e-07 to 4.9568e-07: over sampling seeds 1-4 both
   // VOIs end between 4.88e-07 and 5.04e-07 (medians 4.97e-07 and 4.98e-07),
   // so the initial sampling alone moves the exact energy by 3%. The
-  // hierarchical run, which samples the bounding box, kept its energy to 1e-6:
-  // 0.9975 of the exact method's at seed 1 (1.012 of the old torus's), and
-  // below the median of seeds 1-4.
-  check_methods("torus:1,0.17", "constant", 1000, {4.9568051743154997e-07, 4.9568051995010651e-07, 4.9444028375069533e-07}, 1.01);
+  // hierarchical run samples the bounding box. With the line search's first
+  // step from the previous decrease and the tighter energy tolerance, the
+  // exact run ends at 4.9681e-07 and the hierarchical one at 0.9953 of it
+  // (0.9975 before).
+  check_methods("torus:1,0.17", "constant", 1000, {4.9681440815494066e-07, 4.968164760426245e-07, 4.9449364637038085e-07}, 1.01);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {
@@ -244,6 +248,6 @@ TEST_CASE("regression: a small BD (rotated periodic density in the box) by each 
   // (2.040e-08 to 2.069e-08), the hierarchical one's by 1.7%, and their ratio
   // by sampling is 1.0115, 0.9845, 0.9956 and 0.9860: one pair's ratio is
   // noise at the 1% bound, so the energies are averaged over two samplings.
-  check_methods("box", "periodic", 1000, {2.0401877263462607e-08, 2.1058162515958295e-08, 2.0637255238190826e-08}, 1.01,
+  check_methods("box", "periodic", 1000, {2.0430067736267577e-08, 2.0987214532012087e-08, 2.0636296379604944e-08}, 1.01,
                 {2});
 }

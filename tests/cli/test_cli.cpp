@@ -89,6 +89,28 @@ TEST_CASE("energy prints f_CVT with 17 digits and the gradient per seed") {
   CHECK(a.out == b.out);
 }
 
+TEST_CASE("the induced p-norm of eq. (10) by --normalise pnorm, equal to the default max at p = 2") {
+  const std::string seeds = write_file("pn_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
+  auto energy_of = [&](const std::string& args) {
+    const Outcome o = run("energy --domain cube20 --field radial --seeds-in " + seeds + " " + args);
+    REQUIRE(o.code == 0);
+    return std::stod(o.out.substr(o.out.rfind(' ') + 1));
+  };
+  CHECK(energy_of("--p 4 --normalise max") == energy_of("--p 4"));
+  // A rotated frame's induced 4-norm exceeds 1, so M and the energy are smaller.
+  CHECK(energy_of("--p 4 --normalise pnorm") < energy_of("--p 4"));
+  CHECK(energy_of("--p 2 --normalise pnorm") == Approx(energy_of("--p 2")).epsilon(1e-12));
+  const Outcome bad = run("energy --domain cube20 --field radial --p 4 --normalise l4 --seeds-in " + seeds);
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("normalisation 'l4'") != std::string::npos);
+  const Outcome ovt = run("energy --energy ovt --function g1 --normalise pnorm --seeds-in " + seeds);
+  CHECK(ovt.code == 2);
+  const std::string report = scratch("pn.json");
+  const Outcome o = run("run --quiet --domain box --field radial --p 4 --normalise pnorm --seeds 200 --max-iter 5 --out \"\" --report " + report);
+  REQUIRE(o.code == 0);
+  CHECK(slurp(report).find("\"normalisation\": \"pnorm\"") != std::string::npos);
+}
+
 TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu") {
   const std::string seeds = write_file("ll_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
   const Outcome exact = run("energy --domain cube20 --field radial --p 4 --seeds-in " + seeds);

@@ -161,6 +161,27 @@ TEST_CASE("the gradient is that of the computed energy for every built-in field 
   }
 }
 
+TEST_CASE("the gradient is that of the computed energy with eq. (10)'s induced p-norm") {
+  // The induced norm costs an iterative solve per sample (seven for the
+  // cylinder field's differenced jet), so the cases are fewer than above.
+  struct Case {
+    const char* domain;
+    const char* field;
+    int p, seeds;
+  };
+  const Domain box = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 200), torus = make_torus(1.0, 0.4, 500);
+  for (const Case& c : {Case{"box", "radial", 4, 60}, Case{"box", "periodic-radial", 6, 60}, Case{"box", "cylinder", 4, 40},
+                        Case{"torus", "radial", 4, 40}}) {
+    const Domain& d = std::string(c.domain) == "box" ? box : torus;
+    Field field = make_field(c.field, d);
+    field.set_normalisation(Normalisation::InducedNorm);
+    const std::vector<Vec3> seeds = sample_seeds(d, field, c.seeds, 23);
+    INFO("domain " << c.domain);
+    check_gradient_of(Region::voi(d), LpEnergy(field, c.p), seeds, c.seeds / 5,
+                      std::string(c.field) + " (pnorm), p = " + std::to_string(c.p));
+  }
+}
+
 TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
   for (const NamedDomain& d : gradient_domains()) {
     const Region region = Region::voi(d.domain);
@@ -177,26 +198,6 @@ TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
       const std::vector<Vec3> seeds = optimise(sample_seeds(d.domain, field, 120, 29), region, field, opt).seeds;
       INFO("domain " << d.name);
       check_gradient_of(region, LpEnergy(field, 4), seeds, 29, std::string(spec) + ", p = 4");
-    }
-  }
-}
-
-TEST_CASE("a field's derivative matches central differences of its matrix") {
-  const Domain cube = make_cube_grid(2);
-  // radial, well, levy and periodic-radial carry analytic frame derivatives; the
-  // third point is 0.036 from the radial field's polar axis, where its frame turns fastest.
-  for (const char* spec : {"radial", "well", "levy", "cylinder", "periodic", "periodic-radial"}) {
-    const Field field = make_field(spec, cube);
-    for (const Vec3& y : {Vec3(0.3, 0.6, 0.2), Vec3(0.8, 0.1, 0.45), Vec3(0.52, 0.47, 0.9)}) {
-      const FieldJet jet = field.jet(y, 4);
-      for (int m = 0; m < 3; ++m) {
-        Vec3 a = y, b = y;
-        a[m] += 1e-5;
-        b[m] -= 1e-5;
-        const Mat3 fd = (field.sample(a, 4).M - field.sample(b, 4).M) / 2e-5;
-        INFO(spec << ", axis " << m);
-        CHECK((jet.dM[m] - fd).norm() <= 1e-6 * std::max(1.0, fd.norm()));
-      }
     }
   }
 }

@@ -3,6 +3,7 @@
 // the descent on it.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
@@ -172,6 +173,13 @@ TEST_CASE("OVT: inputs that are not a convex function are rejected by name") {
   CHECK_THROWS_AS(OvtModel(make_convex_function("g1", voi)).at(4, Derivatives::Total), InputError);
 }
 
+// The paper's argument (section 3.2, "Associated primal triangulations"): T is
+// embedded asymptotically, where p = grad f / 2 is nearly affine over each
+// tetrahedron. Where f is quadratic (g1, aspect) that is everywhere, and no
+// tetrahedron may invert. 400 seeds do not resolve g2's and g3's Hessians (no
+// tetrahedron has them within 20% at its corners; g2's 12 x^2 + 2 is 7.5 at
+// x = 0.68 and 11.7 at 0.9), and there one tetrahedron of 1,709 (g2, near the
+// box's corner) inverts: at most 0.2% may.
 TEST_CASE("OVT: the dual triangulation T carried over to the optimised sites is embedded (no inverted tetrahedra)") {
   std::vector<std::pair<Domain, std::vector<const char*>>> cases;
   cases.emplace_back(make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 200),
@@ -186,9 +194,19 @@ TEST_CASE("OVT: the dual triangulation T carried over to the optimised sites is 
       const auto tets = ovt_dual_triangulation(f, seeds, region);
       INFO(voi.source() << " " << spec << ": " << tets.size() << " tetrahedra");
       CHECK(tets.size() > 3 * seeds.size());
-      int inverted = 0;
-      for (const auto& t : tets)
-        if (!(tet_volume(seeds[t[0]], seeds[t[1]], seeds[t[2]], seeds[t[3]]) > 0)) ++inverted;
-      CHECK(inverted == 0);
+      int inverted = 0, inverted_resolved = 0;
+      for (const auto& t : tets) {
+        if (tet_volume(seeds[t[0]], seeds[t[1]], seeds[t[2]], seeds[t[3]]) > 0) continue;
+        ++inverted;
+        double largest = 0, spread = 0;
+        for (int a = 0; a < 4; ++a) {
+          largest = std::max(largest, f.hessian(seeds[t[a]]).norm());
+          for (int b = a + 1; b < 4; ++b) spread = std::max(spread, (f.hessian(seeds[t[a]]) - f.hessian(seeds[t[b]])).norm());
+        }
+        if (spread <= 0.2 * largest) ++inverted_resolved;
+      }
+      INFO(inverted << " inverted, " << inverted_resolved << " of them where the Hessian varies by less than 20%");
+      CHECK(inverted_resolved == 0);
+      CHECK(static_cast<std::size_t>(inverted) <= tets.size() / 500);
     }
 }

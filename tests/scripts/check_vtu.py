@@ -35,11 +35,13 @@ def check_cell_sizes(grid, volume, problems):
     vtk_volume = numpy_support.vtk_to_numpy(sizes.GetOutput().GetCellData().GetArray("Volume"))
     if (vtk_volume <= 0).any():
         problems.append(f"vtkCellSizeFilter gives {(vtk_volume <= 0).sum()} cells a non-positive volume")
-    if volume is not None and abs(vtk_volume.sum() - volume) > 1e-8 * volume:
-        problems.append(f"vtkCellSizeFilter volumes sum to {vtk_volume.sum()!r}, expected {volume!r}")
     # VTK's polyhedron volume is an approximation where a cell has two vertices
     # very close together (1.3e-5 apart in a cell of size 0.15 moved its volume
-    # by 1e-6 relative, while the face stream's exact sum matches the mesh's).
+    # by 1e-6 relative; an edge of 2.5e-6 in a cell of 0.0036 by 2e-6, and the
+    # sum over 300 cells by 1.4e-8), while the face stream's exact sum, checked
+    # to 1e-8 below, matches the mesh's: its sum gets the per-cell tolerance.
+    if volume is not None and abs(vtk_volume.sum() - volume) > 1e-5 * volume:
+        problems.append(f"vtkCellSizeFilter volumes sum to {vtk_volume.sum()!r}, expected {volume!r}")
     ours = cd_volume(grid)
     if ours is not None:
         diff = (np.abs(ours - vtk_volume) / ours).max()

@@ -1,11 +1,14 @@
 // Density and anisotropy fields.
 //
 // eq. (10): M(y) = rho(y)^(1/p) D(y) P(y) / ||D(y) P(y)||_p, D = diag(mu_1, mu_2, mu_3),
-// P an orthogonal frame whose rows are the cell axes. The normalisation uses
-// ||D P|| := max_k mu_k, which is the induced p-norm exactly for p = 2 and for
-// axis-aligned frames; the induced p-norm of a rotated matrix is neither smooth
-// in the rotation nor cheap (an iterative solve at every cubature point), and
-// any scalar normalisation only rescales the density.
+// P an orthogonal frame whose rows are the cell axes. By default the
+// normalisation is ||D P|| := max_k mu_k (Normalisation::MaxMagnitude), which
+// is the induced p-norm exactly for p = 2 and for axis-aligned frames.
+// Normalisation::InducedNorm takes the induced p-norm as the paper writes it
+// (induced_norm.hpp): for p > 2 it depends on the frame's orientation, so that
+// it modulates the density the user gave (a rotated frame's norm exceeds 1),
+// costs an iterative solve at every sample, and has kinks where two
+// directions attain it. Any scalar normalisation only rescales the density.
 #pragma once
 #include <array>
 #include <functional>
@@ -16,6 +19,9 @@
 #include "cvtmesh/engine/geometry.hpp"
 
 namespace cvtmesh {
+
+/// The ||D P||_p of eq. (10).
+enum class Normalisation { MaxMagnitude, InducedNorm };
 
 /// The field at a point for a given power p.
 struct FieldSample {
@@ -70,6 +76,10 @@ class Field {
   /// rho(y), checked as sample's.
   double density(const Vec3& y) const;
   const std::string& name() const { return name_; }
+  /// eq. (10)'s normalisation for fields given by a frame and magnitudes
+  /// (uniform and matrix fields are used as given).
+  void set_normalisation(Normalisation n) { normalisation_ = n; }
+  Normalisation normalisation() const { return normalisation_; }
   /// The length over which the field varies (the step of jet's differences); make_field
   /// sets the domain's diagonal, and a field built by hand should be given one.
   double length_scale() const { return length_scale_; }
@@ -88,6 +98,7 @@ class Field {
   bool isotropic_ = false;
   FieldSample constant_;
   double length_scale_ = 1;
+  Normalisation normalisation_ = Normalisation::MaxMagnitude;
   FieldSample evaluate(const Vec3& y, int p) const;
   [[noreturn]] void reject(const Vec3& y, const std::string& what) const;
   void check(const FieldSample& s, const Vec3& y) const;
@@ -101,6 +112,10 @@ Field::FrameJet radial_frame_jet(const Vec3& d, const std::array<Vec3, 3>& dd);
 /// A built-in field by spec: iso, constant, radial[:cx,cy,cz], levy, cylinder,
 /// periodic, periodic-radial. `domain` supplies the default centre (its bounding-box centre).
 Field make_field(const std::string& spec, const Domain& domain);
+
+/// "max" or "pnorm" (InputError otherwise).
+Normalisation parse_normalisation(const std::string& name);
+const char* to_string(Normalisation n);
 
 /// The density of seeds at the optimum of the Lp energy, up to a constant:
 /// a cell of volume v at y costs about |det M(y)|^(p/3) v^(1+p/3), and

@@ -51,7 +51,7 @@ struct SolverOptions {
   /// - displacement: the largest seed step is below tolerance * (volume / N)^(1/3).
   /// Lloyd and the stages below the target p are warm starts of the last stage:
   /// they use warm_start_tolerance in the energy test instead.
-  double energy_tolerance = 5e-5;
+  double energy_tolerance = 1e-5;
   double warm_start_tolerance = 2e-4;
   double gradient_tolerance = 1e-3;
   int window = 10;
