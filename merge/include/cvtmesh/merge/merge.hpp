@@ -11,7 +11,7 @@ namespace cvtmesh {
 struct MergeOptions {
   bool reoptimise = true;  ///< false: concatenation only (the "before" of Tables I-II)
   double kappa = 100;      ///< penalty stiffness outside the constraint balls
-  int max_iterations = 100;  ///< per round, a safety net: rounds stop by the solver's convergence tests
+  int max_iterations = 300;  ///< per round, a safety net: rounds stop by the solver's convergence tests
   /// Rounds of re-optimisation: each finds the junction and its constraint
   /// balls anew around the seeds' current places, so that junction seeds can
   /// travel farther than one ball (often a small fraction of the spacing in a
