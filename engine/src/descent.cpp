@@ -189,6 +189,18 @@ struct LineSearch {
   }
 };
 
+}  // namespace
+
+bool energy_stalled(const std::vector<double>& energy, const SolverOptions& options) {
+  if (energy.empty()) return false;
+  const std::size_t k = energy.size() - 1;
+  const std::size_t w = std::max(static_cast<std::size_t>(options.window),
+                                 static_cast<std::size_t>(std::ceil(options.window_fraction * static_cast<double>(k))));
+  return k >= w && energy[k - w] - energy[k] <= static_cast<double>(w) * options.energy_tolerance * std::abs(energy[k]);
+}
+
+namespace {
+
 // The stopping tests of SolverOptions, after each accepted iteration.
 struct ConvergenceTest {
   const SolverOptions& options;
@@ -198,9 +210,7 @@ struct ConvergenceTest {
 
   Criterion check(double e, double grad_norm, double displacement) {
     energy.push_back(e);
-    const std::size_t k = energy.size() - 1;
-    const std::size_t w = static_cast<std::size_t>(options.window);
-    if (k >= w && energy[k - w] - e <= w * options.energy_tolerance * std::abs(e)) return Criterion::Energy;
+    if (energy_stalled(energy, options)) return Criterion::Energy;
     if (grad_norm <= options.gradient_tolerance * initial_gradient) return Criterion::Gradient;
     if (displacement < step_tolerance) return Criterion::Displacement;
     return Criterion::None;

@@ -47,6 +47,8 @@ void SolverOptions::validate() const {
   if (!(gradient_tolerance >= 0) || !std::isfinite(gradient_tolerance))
     throw InputError("gradient tolerance must be >= 0");
   if (window < 1) throw InputError("the energy window must be >= 1 iteration");
+  if (!(window_fraction >= 0 && window_fraction < 1))
+    throw InputError("the energy window's fraction of the stage must be in [0, 1)");
   if (memory < 1) throw InputError("L-BFGS memory must be >= 1");
 }
 

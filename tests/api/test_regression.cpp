@@ -239,8 +239,9 @@ TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by 
   // hierarchical run samples the bounding box. With the line search's first
   // step from the previous decrease and the tighter energy tolerance, the
   // exact run ends at 4.9681e-07 and the hierarchical one at 0.9953 of it
-  // (0.9975 before).
-  check_methods("torus:1,0.17", "constant", 1000, {4.9681440815494066e-07, 4.968164760426245e-07, 4.9449364637038085e-07}, 1.01);
+  // (0.9975 before). With the energy test's window growing to a tenth of a
+  // long stage: exact 4.9678e-07, hierarchical 0.9985 of it.
+  check_methods("torus:1,0.17", "constant", 1000, {4.9677844903473461e-07, 4.9678522289378612e-07, 4.9601750258095095e-07}, 1.01);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {
@@ -248,6 +249,6 @@ TEST_CASE("regression: a small BD (rotated periodic density in the box) by each 
   // (2.040e-08 to 2.069e-08), the hierarchical one's by 1.7%, and their ratio
   // by sampling is 1.0115, 0.9845, 0.9956 and 0.9860: one pair's ratio is
   // noise at the 1% bound, so the energies are averaged over two samplings.
-  check_methods("box", "periodic", 1000, {2.0430067736267577e-08, 2.0987214532012087e-08, 2.0636296379604944e-08}, 1.01,
+  check_methods("box", "periodic", 1000, {2.042938137876361e-08, 2.0987025183858278e-08, 2.0635788672790235e-08}, 1.01,
                 {2});
 }

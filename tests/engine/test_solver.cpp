@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/descent.hpp"
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
@@ -98,6 +99,44 @@ TEST_CASE("invalid solver options are rejected") {
   CHECK_THROWS_AS(opt.validate(), InputError);
   opt.p = 4;
   opt.tolerance = -1;
+  CHECK_THROWS_AS(opt.validate(), InputError);
+}
+
+TEST_CASE("the energy test waits out a stall shorter than a tenth of the stage") {
+  SolverOptions opt;  // window 10, a tenth of the stage, 1e-5 per iteration
+  REQUIRE(opt.window == 10);
+  REQUIRE(opt.window_fraction == 0.1);
+  REQUIRE(opt.energy_tolerance == 1e-5);
+  // k iterations falling by 1e-3 of the energy each, then a plateau where it
+  // falls by 1e-7 each.
+  auto stage = [](int k, int plateau) {
+    std::vector<double> e{1.0};
+    for (int i = 0; i < k; ++i) e.push_back(e.back() * (1 - 1e-3));
+    for (int i = 0; i < plateau; ++i) e.push_back(e.back() * (1 - 1e-7));
+    return e;
+  };
+  // The plateau's iterations when the test first holds (-1: never).
+  auto first_stall = [](const std::vector<double>& e, int k, const SolverOptions& o) {
+    for (std::size_t n = k + 2; n <= e.size(); ++n)
+      if (energy_stalled({e.begin(), e.begin() + n}, o)) return static_cast<int>(n) - 1 - k;
+    return -1;
+  };
+  SECTION("a short stage: ten iterations of stall") { CHECK(first_stall(stage(20, 40), 20, opt) == 10); }
+  SECTION("a long stage: a tenth of it") {
+    // Plateau from iteration 300: the window covers it entirely at 300 + p
+    // once p >= ceil((300 + p) / 10), p = 34.
+    CHECK(first_stall(stage(300, 60), 300, opt) == 34);
+    SolverOptions fixed = opt;
+    fixed.window_fraction = 0;
+    CHECK(first_stall(stage(300, 60), 300, fixed) == 10);
+  }
+  SECTION("steady progress never stalls") {
+    const std::vector<double> e = stage(500, 0);
+    for (std::size_t n = 2; n <= e.size(); ++n) CHECK_FALSE(energy_stalled({e.begin(), e.begin() + n}, opt));
+  }
+  opt.window_fraction = 1;
+  CHECK_THROWS_AS(opt.validate(), InputError);
+  opt.window_fraction = -0.1;
   CHECK_THROWS_AS(opt.validate(), InputError);
 }
 

@@ -34,6 +34,11 @@ struct Balls {
   std::vector<double> radius;
 };
 
+/// The energy test of SolverOptions on a stage's energies (at its start, then
+/// after each iteration): over the last w = max(window, ceil(window_fraction k))
+/// of its k iterations the energy fell by at most w * energy_tolerance * |E_k|.
+bool energy_stalled(const std::vector<double>& energy, const SolverOptions& options);
+
 /// Minimises objective over x (updated in place); no point leaves `bounds`
 /// (the region's bounding box), nor its ball when `balls` is given; p labels
 /// the records; a record returning false stops the stage. step_tolerance is absolute.
