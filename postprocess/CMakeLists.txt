@@ -2,6 +2,8 @@ cvtmesh_module_library(cvtmesh_postprocess postprocess
   src/polymesh.cpp
   src/boundary_facets.cpp
   src/build_mesh.cpp
+  src/cell_polygons.cpp
+  src/skewed_faces.cpp
   src/interface_faces.cpp
   src/mesh_check.cpp
   src/conformity.cpp
