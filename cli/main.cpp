@@ -394,7 +394,7 @@ int main(int argc, char** argv) {
                     "iterates on the cells of its metric, which start the descent from stretched cells)");
   run_cmd->add_option("--energy-tolerance", ra.energy_tolerance,
                       "a stage converges when its energy falls by less than this (relative) per iteration over "
-                      "the last 10 iterations, or the last tenth of the stage if longer; 0 disables the test")
+                      "the last 10 iterations, or the last quarter of the stage if longer; 0 disables the test")
       ->capture_default_str();
   run_cmd->add_option("--warm-start-tolerance", ra.warm_start_tolerance,
                       "the energy test's tolerance for Lloyd and the stages below the target p")

@@ -189,18 +189,6 @@ struct LineSearch {
   }
 };
 
-}  // namespace
-
-bool energy_stalled(const std::vector<double>& energy, const SolverOptions& options) {
-  if (energy.empty()) return false;
-  const std::size_t k = energy.size() - 1;
-  const std::size_t w = std::max(static_cast<std::size_t>(options.window),
-                                 static_cast<std::size_t>(std::ceil(options.window_fraction * static_cast<double>(k))));
-  return k >= w && energy[k - w] - energy[k] <= static_cast<double>(w) * options.energy_tolerance * std::abs(energy[k]);
-}
-
-namespace {
-
 // The stopping tests of SolverOptions, after each accepted iteration.
 struct ConvergenceTest {
   const SolverOptions& options;
@@ -218,6 +206,14 @@ struct ConvergenceTest {
 };
 
 }  // namespace
+
+bool energy_stalled(const std::vector<double>& energy, const SolverOptions& options) {
+  if (energy.empty()) return false;
+  const std::size_t k = energy.size() - 1;
+  const std::size_t w = std::max(static_cast<std::size_t>(options.window),
+                                 static_cast<std::size_t>(std::ceil(options.window_fraction * static_cast<double>(k))));
+  return k >= w && energy[k - w] - energy[k] <= static_cast<double>(w) * options.energy_tolerance * std::abs(energy[k]);
+}
 
 Objective full_objective(const Region& region, const CellEnergy& energy) {
   return [&region, &energy](const std::vector<Vec3>& seeds) { return evaluate(region, energy, seeds); };

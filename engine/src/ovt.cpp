@@ -50,12 +50,19 @@ class OvtEnergy : public CellEnergy {
     const Vec3 gi = f.gradient(xi);
     Vec3 first = Vec3::Zero();  // int (y - x_i)
     Mat3 second = Mat3::Zero();  // int (y - x_i)(y - x_i)^T
+    // Tets (x_i, a, b, d): a the foot of x_i on a face's plane, (b, d) each
+    // edge of that face, with signed volumes where x_i lies outside the piece.
+    // Apex and feet move continuously with the seeds, so the cubature energy
+    // of a varying density does not jump when the cell's combinatorics changes
+    // (a fan from the piece's vertex mean does, and the line search fails).
     for (const ConvexCell& piece : pieces) {
-      const Vec3 apex = piece.vertex_mean();
       for (int face = 0; face < piece.face_count(); ++face) {
         const int* loop = piece.face_begin(face);
-        for (int k = 1; k + 1 < piece.face_size(face); ++k) {
-          const Vec3 t[4] = {apex, piece.vertex(loop[0]), piece.vertex(loop[k]), piece.vertex(loop[k + 1])};
+        const int n = piece.face_size(face);
+        const Plane& plane = piece.face_plane(face);
+        const Vec3 foot = xi - (plane.eval(xi) / plane.n.squaredNorm()) * plane.n;
+        for (int k = 0; k < n; ++k) {
+          const Vec3 t[4] = {xi, foot, piece.vertex(loop[k]), piece.vertex(loop[k + 1 == n ? 0 : k + 1])};
           const double vol = tet_volume(t[0], t[1], t[2], t[3]);
           for (std::size_t q = 0; q < rule_.weight.size(); ++q) {
             const auto& l = rule_.barycentric[q];

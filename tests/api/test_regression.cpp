@@ -230,18 +230,12 @@ void check_methods(const std::string& domain, const std::string& field, int seed
 
 TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by each method") {
   // The paper's thin torus holds about four cells across its tube at N = 1000:
-  // every cell is a boundary cell or next to one. The torus as a volume of
-  // revolution (instead of TetGen's mesh of the same polyhedron) moved the
-  // exact and Levy-Liu runs, which sample their initial seeds in its
-  // tetrahedra, from 4.8838e-07 to 4.9568e-07: over sampling seeds 1-4 both
-  // VOIs end between 4.88e-07 and 5.04e-07 (medians 4.97e-07 and 4.98e-07),
-  // so the initial sampling alone moves the exact energy by 3%. The
-  // hierarchical run samples the bounding box. With the line search's first
-  // step from the previous decrease and the tighter energy tolerance, the
-  // exact run ends at 4.9681e-07 and the hierarchical one at 0.9953 of it
-  // (0.9975 before). With the energy test's window growing to a tenth of a
-  // long stage: exact 4.9678e-07, hierarchical 0.9985 of it.
-  check_methods("torus:1,0.17", "constant", 1000, {4.9677844903473461e-07, 4.9678522289378612e-07, 4.9601750258095095e-07}, 1.01);
+  // every cell is a boundary cell or next to one. The exact and Levy-Liu runs
+  // sample their initial seeds in the torus's tetrahedra, the hierarchical run
+  // in its bounding box; over sampling seeds 1-4 the exact energy spreads by
+  // 3% (4.88e-07 to 5.04e-07), so the stored energies pin one sampling and
+  // the 1% bound compares the methods on it.
+  check_methods("torus:1,0.17", "constant", 1000, {4.95842216216193e-07, 4.9583890417341143e-07, 4.9447890043480075e-07}, 1.01);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {
@@ -249,6 +243,6 @@ TEST_CASE("regression: a small BD (rotated periodic density in the box) by each 
   // (2.040e-08 to 2.069e-08), the hierarchical one's by 1.7%, and their ratio
   // by sampling is 1.0115, 0.9845, 0.9956 and 0.9860: one pair's ratio is
   // noise at the 1% bound, so the energies are averaged over two samplings.
-  check_methods("box", "periodic", 1000, {2.042938137876361e-08, 2.0987025183858278e-08, 2.0635788672790235e-08}, 1.01,
+  check_methods("box", "periodic", 1000, {2.0268018394858833e-08, 2.0985110485733281e-08, 2.0438037290850563e-08}, 1.01,
                 {2});
 }

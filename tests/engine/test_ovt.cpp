@@ -138,6 +138,31 @@ TEST_CASE("OVT: the gradient with a density modulation and with differenced deri
   check_gradient_of(region, *modulated.at(2, Derivatives::Total), seeds, 9, "g1 modulated", 1e-5, kStep);
 }
 
+TEST_CASE("OVT: with a sizing field that the cubature does not integrate exactly, the energy is continuous on a lattice") {
+  // The density of eq. (25) for a sizing field rising away from the centre is
+  // rational in y (it varies 32 times over the box), so the cubature energy
+  // is not the exact integral, whose gradient eq. (16) gives: at random seeds
+  // they agree to 1.3e-2 with the rule of degree 5 (2e-4 with degree 7).
+  const Box box{Vec3(-1, -1, -1), Vec3(1, 1, 1)};
+  const Domain voi = make_box(box, 200);
+  const Region region = Region::voi(voi);
+  const ConvexFunction f = make_convex_function("aspect:2", voi);
+  const OvtModel sized(f, ovt_sizing_density(f, [](const Vec3& y) { return 0.3 + 0.1 * y.squaredNorm(); }));
+  check_gradient_of(region, *sized.at(2, Derivatives::Total), uniform_points(box, 150, 7), 3, "random, sized", 0.05, kStep);
+  // Seeds on a lattice under a quadratic f: the power diagram is an affine
+  // image of the lattice's Voronoi diagram, eight cells at every node, so the
+  // difference's steps change the cells' combinatorics. A fan from each
+  // piece's vertex mean made the energy jump there (central differences off
+  // by 7e3 times the gradient, with the rule of degree 5); the fan from x_i
+  // and its feet is continuous (within 2.3e-2 of the gradient or of 1e-3 of
+  // its largest component).
+  std::vector<Vec3> lattice;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k) lattice.emplace_back(-0.8 + 0.4 * i, -0.8 + 0.4 * j, -0.8 + 0.4 * k);
+  check_gradient_of(region, *sized.at(2, Derivatives::Total), lattice, 3, "lattice, sized", 0.05, kStep);
+}
+
 TEST_CASE("OVT: Lloyd and L-BFGS decrease E_OVT and converge at the defaults") {
   const Domain voi = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 200);
   const Region region = Region::voi(voi);

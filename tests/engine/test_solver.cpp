@@ -102,10 +102,10 @@ TEST_CASE("invalid solver options are rejected") {
   CHECK_THROWS_AS(opt.validate(), InputError);
 }
 
-TEST_CASE("the energy test waits out a stall shorter than a tenth of the stage") {
-  SolverOptions opt;  // window 10, a tenth of the stage, 1e-5 per iteration
+TEST_CASE("the energy test waits out a stall shorter than a quarter of the stage") {
+  SolverOptions opt;  // window 10, a quarter of the stage, 1e-5 per iteration
   REQUIRE(opt.window == 10);
-  REQUIRE(opt.window_fraction == 0.1);
+  REQUIRE(opt.window_fraction == 0.25);
   REQUIRE(opt.energy_tolerance == 1e-5);
   // k iterations falling by 1e-3 of the energy each, then a plateau where it
   // falls by 1e-7 each.
@@ -122,13 +122,16 @@ TEST_CASE("the energy test waits out a stall shorter than a tenth of the stage")
     return -1;
   };
   SECTION("a short stage: ten iterations of stall") { CHECK(first_stall(stage(20, 40), 20, opt) == 10); }
-  SECTION("a long stage: a tenth of it") {
+  SECTION("a long stage: a quarter of it") {
     // Plateau from iteration 300: the window covers it entirely at 300 + p
-    // once p >= ceil((300 + p) / 10), p = 34.
-    CHECK(first_stall(stage(300, 60), 300, opt) == 34);
+    // once p >= ceil((300 + p) / 4), p = 100.
+    CHECK(first_stall(stage(300, 150), 300, opt) == 100);
+    SolverOptions tenth = opt;
+    tenth.window_fraction = 0.1;  // p >= ceil((300 + p) / 10): p = 34
+    CHECK(first_stall(stage(300, 150), 300, tenth) == 34);
     SolverOptions fixed = opt;
     fixed.window_fraction = 0;
-    CHECK(first_stall(stage(300, 60), 300, fixed) == 10);
+    CHECK(first_stall(stage(300, 150), 300, fixed) == 10);
   }
   SECTION("steady progress never stalls") {
     const std::vector<double> e = stage(500, 0);

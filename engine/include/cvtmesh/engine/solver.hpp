@@ -49,7 +49,7 @@ struct SolverOptions {
   ///   w * energy_tolerance * |E| (relative decrease per iteration), where
   ///   w = max(window, ceil(window_fraction * k)) after k iterations of the
   ///   stage: a long stage stops only after a stall of that fraction of its
-  ///   length (a tenth), so that the bursts in which anisotropic energies
+  ///   length (a quarter), so that the bursts in which anisotropic energies
   ///   fall (BD) do not end it on the plateau before one;
   /// - gradient: |grad E| <= gradient_tolerance * |grad E| at the stage's start;
   /// - displacement: the largest seed step is below tolerance * (volume / N)^(1/3).
@@ -59,7 +59,7 @@ struct SolverOptions {
   double warm_start_tolerance = 2e-4;
   double gradient_tolerance = 1e-3;
   int window = 10;
-  double window_fraction = 0.1;
+  double window_fraction = 0.25;
   double tolerance = 1e-3;
   Descent descent = Descent::LBFGS;
   int memory = 7;             ///< L-BFGS pairs
