@@ -131,7 +131,7 @@ Vec3 foot(const ConvexCell& piece, int face, const std::vector<Vec3>& seeds, int
   const PlaneTag tag = piece.face_tag(face);
   const Vec3& xi = seeds[i];
   if (tag.kind() == PlaneKind::Bisector) return 0.5 * (xi + seeds[tag.id()]);
-  return xi - (plane.eval(xi) / plane.n.squaredNorm()) * plane.n;
+  return plane.foot(xi);
 }
 
 void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, const Neighbours& neighbours,

@@ -54,13 +54,12 @@ class OvtEnergy : public CellEnergy {
     // edge of that face, with signed volumes where x_i lies outside the piece.
     // Apex and feet move continuously with the seeds, so the cubature energy
     // of a varying density does not jump when the cell's combinatorics changes
-    // (a fan from the piece's vertex mean does, and the line search fails).
+    // (a fan from one of the piece's own points would).
     for (const ConvexCell& piece : pieces) {
       for (int face = 0; face < piece.face_count(); ++face) {
         const int* loop = piece.face_begin(face);
         const int n = piece.face_size(face);
-        const Plane& plane = piece.face_plane(face);
-        const Vec3 foot = xi - (plane.eval(xi) / plane.n.squaredNorm()) * plane.n;
+        const Vec3 foot = piece.face_plane(face).foot(xi);
         for (int k = 0; k < n; ++k) {
           const Vec3 t[4] = {xi, foot, piece.vertex(loop[k]), piece.vertex(loop[k + 1 == n ? 0 : k + 1])};
           const double vol = tet_volume(t[0], t[1], t[2], t[3]);

@@ -41,6 +41,8 @@ struct Plane {
   Vec3 n = Vec3::UnitX();
   double d = 0.0;
   double eval(const Vec3& y) const { return n.dot(y) - d; }
+  /// The orthogonal projection of y on the plane n.y = d.
+  Vec3 foot(const Vec3& y) const { return y - (eval(y) / n.squaredNorm()) * n; }
 };
 
 /// The bisector half-space of seed xi against seed xk: points closer to xi.
