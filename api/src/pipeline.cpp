@@ -44,9 +44,9 @@ std::vector<Vec3> perturbed(const std::vector<Vec3>& seeds, double amplitude, do
   return out;
 }
 
-// The model with the density multiplied by a falloff's factor (the falloff
-// field of density_falloff, over the field it was made from).
-using WithFalloff = std::function<std::unique_ptr<EnergyModel>(const Field& falloff)>;
+// The model with the density multiplied by a falloff's factor: the field of
+// density_falloff, or the factor itself.
+using WithFalloff = std::function<std::unique_ptr<EnergyModel>(const Field& falloff, const Field::Scalar& factor)>;
 
 // IV-D: the hierarchy over the bounding box, then one clip by the VOI. field:
 // the Lp field whose seed density shares the seeds between boxes (OVT's
@@ -66,7 +66,9 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   }
   // IV-D3 (a): a density that falls off away from the VOI keeps seeds near it.
   const double spacing = std::cbrt(box.volume() / options.seeds);
-  const Field falloff = options.hierarchical.preprocess == Preprocess::Density ? density_falloff(field, domain, 2 * spacing) : field;
+  const Field::Scalar factor =
+      options.hierarchical.preprocess == Preprocess::Density ? falloff_factor(domain, 2 * spacing) : Field::Scalar{};
+  const Field falloff = factor ? density_falloff(field, factor) : field;
   HierarchyOptions h;
   h.split.max_depth = options.hierarchical.depth;
   h.split.leaf_seeds = options.hierarchical.leaf_seeds;
@@ -85,7 +87,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
       return options.on_progress(p);
     };
   const std::unique_ptr<EnergyModel> falloff_model =
-      options.hierarchical.preprocess == Preprocess::Density ? with_falloff(falloff) : nullptr;
+      factor ? with_falloff(falloff, factor) : nullptr;
   const HierarchyResult hr = optimise_hierarchy(box, falloff, falloff_model ? *falloff_model : model, total, h);
   const auto t0 = std::chrono::steady_clock::now();
   // The box held more seeds than asked for (pre-processing), and cells on the
@@ -406,7 +408,9 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
     return options.method == Method::LevyLiu ? std::unique_ptr<EnergyModel>(new LevyLiuModel(field, d))
                                              : std::unique_ptr<EnergyModel>(new LpModel(field));
   };
-  const WithFalloff with_falloff = [](const Field& falloff) { return std::make_unique<LpModel>(falloff); };
+  const WithFalloff with_falloff = [](const Field& falloff, const Field::Scalar&) {
+    return std::make_unique<LpModel>(falloff);
+  };
   if (options.region_seeds.empty()) {
     const std::unique_ptr<EnergyModel> model = model_in(domain);
     Result out = run_pipeline(domain, {Part{&domain, model.get(), options.seeds}}, nullptr, field, with_falloff, options);
@@ -448,10 +452,8 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
   validate_field(sizes, domain, 2);
   // The falloff multiplies the size field's density, rho (det Hess f)^(1/3):
   // the same factor on rho gives OVT the falloff's seed density.
-  const WithFalloff with_falloff = [&f, &sizes, rho](const Field& falloff) {
-    return std::make_unique<OvtModel>(f, [&falloff, &sizes, rho](const Vec3& y) {
-      return (rho ? rho(y) : 1.0) * falloff.density(y) / sizes.density(y);
-    });
+  const WithFalloff with_falloff = [&f, rho](const Field&, const Field::Scalar& factor) {
+    return std::make_unique<OvtModel>(f, [rho, factor](const Vec3& y) { return (rho ? rho(y) : 1.0) * factor(y); });
   };
   Options refined = options;
   RefinementReport refinement;

@@ -43,6 +43,11 @@ Mat3 ConvexFunction::hessian(const Vec3& y) const {
   return 0.5 * (H + H.transpose());
 }
 
+void ConvexFunction::set_polynomial_degree(int degree) {
+  if (degree < 0) throw InputError("convex function '" + name_ + "': a polynomial degree must be >= 0");
+  polynomial_degree_ = degree;
+}
+
 ConvexFunction make_convex_function(const std::string& spec, const Domain& domain) {
   auto built = [&]() -> ConvexFunction {
     if (spec == "g1")
@@ -53,14 +58,14 @@ ConvexFunction make_convex_function(const std::string& spec, const Domain& domai
     if (spec == "g2") {
       const Vec3 c(3, 3, 3);
       return ConvexFunction(
-          spec, [c](const Vec3& y) { return y.array().pow(4).sum() + (y - c).squaredNorm(); },
+          spec, [c](const Vec3& y) { return y.array().square().square().sum() + (y - c).squaredNorm(); },
           [c](const Vec3& y) { return Vec3(4 * y.array().cube().matrix() + 2 * (y - c)); },
           [](const Vec3& y) { return Mat3((12 * y.array().square() + 2).matrix().asDiagonal()); });
     }
     if (spec == "g3")
       return ConvexFunction(
-          spec, [](const Vec3& y) { return y.x() * y.x() + y.y() * y.y() + std::pow(y.z(), 4); },
-          [](const Vec3& y) { return Vec3(2 * y.x(), 2 * y.y(), 4 * std::pow(y.z(), 3)); },
+          spec, [](const Vec3& y) { return y.x() * y.x() + y.y() * y.y() + y.z() * y.z() * y.z() * y.z(); },
+          [](const Vec3& y) { return Vec3(2 * y.x(), 2 * y.y(), 4 * y.z() * y.z() * y.z()); },
           [](const Vec3& y) { return Mat3(Vec3(2, 2, 12 * y.z() * y.z()).asDiagonal()); });
     if (spec.rfind("aspect:", 0) == 0) {
       std::istringstream in(spec.substr(7));
@@ -77,6 +82,7 @@ ConvexFunction make_convex_function(const std::string& spec, const Domain& domai
   };
   ConvexFunction f = built();
   if (domain.diagonal() > 0) f.set_length_scale(domain.diagonal());
+  f.set_polynomial_degree(spec == "g2" || spec == "g3" ? 4 : 2);
   return f;
 }
 

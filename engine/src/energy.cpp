@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cell_motion.hpp"
 #include "cvtmesh/engine/metric_lloyd.hpp"
 #include "cvtmesh/engine/vertex_faces.hpp"
 
@@ -21,59 +22,6 @@ Eigen::Array3d even_power(const Eigen::Array3d& r, int n) {
   return out;
 }
 
-// The three faces whose planes define vertex v: the only three through it, or
-// where more meet (a degenerate vertex) the three with the best-conditioned
-// normals. Returns false if fewer than three faces meet there.
-bool defining_faces(const ConvexCell& piece, const int* faces, int n, int out[3]) {
-  if (n < 3) return false;
-  out[0] = faces[0], out[1] = faces[1], out[2] = faces[2];
-  if (n == 3) return true;
-  double best = -1;
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b)
-      for (int c = b + 1; c < n; ++c) {
-        Mat3 A;
-        A.row(0) = piece.face_plane(faces[a]).n.normalized();
-        A.row(1) = piece.face_plane(faces[b]).n.normalized();
-        A.row(2) = piece.face_plane(faces[c]).n.normalized();
-        const double det = std::abs(A.determinant());
-        if (det > best) best = det, out[0] = faces[a], out[1] = faces[b], out[2] = faces[c];
-      }
-  return true;
-}
-
-// Adds the vertex terms of the header: dE/dv (dEdv, by vertex) carried to the
-// seeds whose bisectors hold each vertex; own gets dE_i/dx_i, cross dE_i/dx_k.
-void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, const std::vector<Vec3>& seeds,
-                      const std::vector<Vec3>& dEdv, const Neighbours& neighbours, Vec3& own, Vec3* cross) {
-  const int nv = piece.vertex_count();
-  const Vec3& xi = seeds[i];
-  for (int v = 0; v < nv; ++v) {
-    int plane[3];
-    if (!defining_faces(piece, faces.of(v), faces.count(v), plane)) continue;
-    bool moves = false;
-    Mat3 At;  // columns: the plane normals
-    for (int r = 0; r < 3; ++r) {
-      At.col(r) = piece.face_plane(plane[r]).n;
-      moves |= piece.face_tag(plane[r]).kind() == PlaneKind::Bisector;
-    }
-    if (!moves) continue;
-    const Eigen::PartialPivLU<Mat3> lu(At);
-    if (!(std::abs(lu.determinant()) > 0)) continue;
-    const Vec3 lambda = lu.solve(dEdv[v]);
-    const Vec3& y = piece.vertex(v);
-    for (int r = 0; r < 3; ++r) {
-      const PlaneTag tag = piece.face_tag(plane[r]);
-      if (tag.kind() != PlaneKind::Bisector) continue;
-      const int k = static_cast<int>(tag.id());
-      own += lambda[r] * (y - xi);
-      const int* slot = std::lower_bound(neighbours.begin(i), neighbours.end(i), k);
-      if (cross && slot != neighbours.end(i) && *slot == k)
-        cross[slot - neighbours.begin(i)] -= lambda[r] * (y - seeds[k]);
-    }
-  }
-}
-
 // A cell's running sums: its integrals and the moments about the seed.
 struct CellSums {
   CellIntegrals out;
@@ -81,16 +29,9 @@ struct CellSums {
   Mat3 second_moment = Mat3::Zero();  // int (y - x_i)(y - x_i)^T
 };
 
-// What one tetrahedron T = (t_0..t_3) gives the vertex terms: sum_f = E_T / |T|
-// and dfdy[j] = dE_T/dt_j / |T| at fixed |T| (sum_q w_q l_qj df/dy).
-struct TetTerms {
-  double sum_f = 0;
-  Vec3 dfdy[4] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-};
-
 // A varying field: the rule's points, with the field's derivative for df/dy.
 void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4], double vol,
-                  bool gradient, bool second, CellSums& sums, TetTerms& terms) {
+                  bool gradient, bool second, CellSums& sums, cell_motion::TetTerms& terms) {
   CellIntegrals& out = sums.out;
   FieldJet jet;
   for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
@@ -136,16 +77,25 @@ Vec3 foot(const ConvexCell& piece, int face, const std::vector<Vec3>& seeds, int
 
 void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, const Neighbours& neighbours,
                     Vec3& own, Vec3* cross) {
-  const Plane& plane = piece.face_plane(face);
   const PlaneTag tag = piece.face_tag(face);
   if (tag.kind() != PlaneKind::Bisector) {
-    own += dEda - (plane.n.dot(dEda) / plane.n.squaredNorm()) * plane.n;
+    own += cell_motion::fixed_foot_term(piece.face_plane(face), dEda);
     return;
   }
   own += 0.5 * dEda;
-  const int k = static_cast<int>(tag.id());
-  const int* slot = std::lower_bound(neighbours.begin(i), neighbours.end(i), k);
-  if (cross && slot != neighbours.end(i) && *slot == k) cross[slot - neighbours.begin(i)] += 0.5 * dEda;
+  const int slot = cell_motion::neighbour_slot(neighbours, i, static_cast<int>(tag.id()));
+  if (cross && slot >= 0) cross[slot] += 0.5 * dEda;
+}
+
+// How a Voronoi bisector moves: phi(y) = (x_k - x_i) . y - (|x_k|^2 - |x_i|^2) / 2
+// (bisector()), so dphi/dx_i = x_i - y and dphi/dx_k = y - x_k.
+void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, const std::vector<Vec3>& seeds,
+                      const std::vector<Vec3>& dEdv, const Neighbours& neighbours, Vec3& own, Vec3* cross) {
+  cell_motion::add_vertex_terms(piece, faces, i, dEdv, neighbours, own, cross,
+                                [&](int face, const Vec3& y, Vec3& dphi_i, Vec3& dphi_k) {
+                                  dphi_i = seeds[i] - y;
+                                  dphi_k = y - seeds[piece.face_tag(face).id()];
+                                });
 }
 
 // The tetrahedra (x_i, v_0, v_k, v_(k+1)) of each face's fan from x_i. A
@@ -251,12 +201,6 @@ CellIntegrals finish(CellSums& sums, const Vec3& xi, bool second) {
   return out;
 }
 
-// d|T|/dt_j (j = 1..3) for |T| = (t1 - t0) . ((t2 - t0) x (t3 - t0)) / 6; d|T|/dt_0 is minus their sum.
-void volume_gradient(const Vec3 t[4], Vec3 dv[3]) {
-  const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0], e3 = t[3] - t[0];
-  dv[0] = e2.cross(e3) / 6, dv[1] = e3.cross(e1) / 6, dv[2] = e1.cross(e2) / 6;
-}
-
 // Each piece k with M constant on it (sample_of(k)): the fan from x_i,
 // integrated in closed form, and the vertex terms of its derivatives.
 template <class SampleOf>
@@ -332,15 +276,9 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
         const int ib = loop[k], id = loop[k + 1 == n ? 0 : k + 1];
         const Vec3 t[4] = {xi, a, piece.vertex(ib), piece.vertex(id)};
         const double vol = tet_volume(t[0], t[1], t[2], t[3]);
-        TetTerms terms;
+        cell_motion::TetTerms terms;
         cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
-        if (!gradient) continue;
-        Vec3 dv[3];
-        volume_gradient(t, dv);
-        own += vol * terms.dfdy[0] - terms.sum_f * (dv[0] + dv[1] + dv[2]);
-        dEda += vol * terms.dfdy[1] + terms.sum_f * dv[0];
-        dEdv[ib] += vol * terms.dfdy[2] + terms.sum_f * dv[1];
-        dEdv[id] += vol * terms.dfdy[3] + terms.sum_f * dv[2];
+        if (gradient) cell_motion::add_tet_terms(t, vol, terms, own, dEda, dEdv[ib], dEdv[id]);
       }
       if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);
     }

@@ -11,7 +11,7 @@
 
 namespace cvtmesh {
 
-Field density_falloff(const Field& field, const Domain& voi, double length, double floor) {
+Field::Scalar falloff_factor(const Domain& voi, double length, double floor) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const int g = 48;
   const Box b = voi.bounding_box();
@@ -38,7 +38,7 @@ Field density_falloff(const Field& field, const Domain& voi, double length, doub
     });
     (*table)[idx] = std::max(floor, std::exp(-d2 / (length * length)));
   });
-  auto factor = [table, b, step, g](const Vec3& y) {
+  return [table, b, step, g](const Vec3& y) {
     const Vec3 t = (y - b.lo).cwiseQuotient(step);
     double w[3][2];
     int base[3];
@@ -56,6 +56,9 @@ Field density_falloff(const Field& field, const Domain& voi, double length, doub
     }
     return s;
   };
+}
+
+Field density_falloff(const Field& field, Field::Scalar factor) {
   return Field(field.name() + "+falloff", [&field, factor](const Vec3& y) { return field.density(y) * factor(y); },
                [&field, factor](const Vec3& y, int p) -> Mat3 {
                  const FieldSample s = field.sample(y, p);

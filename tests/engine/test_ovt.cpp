@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
@@ -18,6 +19,7 @@
 
 using namespace cvtmesh;
 using cvtmesh::test::check_gradient_of;
+using cvtmesh::test::check_one_sided_of;
 
 namespace {
 
@@ -114,6 +116,12 @@ TEST_CASE("OVT: the gradient is that of the energy computed (central differences
       check_gradient_of(region, *model.at(2, Derivatives::Total), seeds, 7,
                         std::string(name) + " " + spec + " optimised", kOptimisedTolerance, kStep);
     }
+    // g2 as a user's f of unknown degree: the gradient then carries the
+    // cubature points' motion, which cancels to rounding here.
+    ConvexFunction user = make_convex_function("g2", voi);
+    user.set_polynomial_degree(0);
+    check_gradient_of(region, *OvtModel(user).at(2, Derivatives::Total), sample_seeds(voi, OvtModel(user).size_field(), 120, 3),
+                      20, std::string(name) + " g2 of unknown degree", 1e-5, kStep);
   }
 }
 
@@ -138,29 +146,36 @@ TEST_CASE("OVT: the gradient with a density modulation and with differenced deri
   check_gradient_of(region, *modulated.at(2, Derivatives::Total), seeds, 9, "g1 modulated", 1e-5, kStep);
 }
 
-TEST_CASE("OVT: with a sizing field that the cubature does not integrate exactly, the energy is continuous on a lattice") {
+TEST_CASE("OVT: where the cubature is not exact (a sizing field, a user's f), the gradient is that of the energy computed, on a lattice too") {
   // The density of eq. (25) for a sizing field rising away from the centre is
   // rational in y (it varies 32 times over the box), so the cubature energy
-  // is not the exact integral, whose gradient eq. (16) gives: at random seeds
-  // they agree to 1.3e-2 with the rule of degree 5 (2e-4 with degree 7).
+  // is not the exact integral: eq. (16) alone, the exact integral's gradient,
+  // is 1.3e-2 off at random seeds; with the cubature points' motion, 2e-8.
   const Box box{Vec3(-1, -1, -1), Vec3(1, 1, 1)};
   const Domain voi = make_box(box, 200);
   const Region region = Region::voi(voi);
   const ConvexFunction f = make_convex_function("aspect:2", voi);
   const OvtModel sized(f, ovt_sizing_density(f, [](const Vec3& y) { return 0.3 + 0.1 * y.squaredNorm(); }));
-  check_gradient_of(region, *sized.at(2, Derivatives::Total), uniform_points(box, 150, 7), 3, "random, sized", 0.05, kStep);
+  check_gradient_of(region, *sized.at(2, Derivatives::Total), uniform_points(box, 150, 7), 3, "random, sized", 1e-5, kStep);
   // Seeds on a lattice under a quadratic f: the power diagram is an affine
-  // image of the lattice's Voronoi diagram, eight cells at every node, so the
-  // difference's steps change the cells' combinatorics. A fan from each
-  // piece's vertex mean made the energy jump there (central differences off
-  // by 7e3 times the gradient, with the rule of degree 5); the fan from x_i
-  // and its feet is continuous (within 2.3e-2 of the gradient or of 1e-3 of
-  // its largest component).
+  // image of the lattice's Voronoi diagram, eight cells at every node, so any
+  // step changes the cells' combinatorics and the cubature energy has a kink
+  // there (central differences 2e-5 of the largest component away from the
+  // gradient, which symmetry makes zero). The gradient must be one of the
+  // one-sided derivatives. (A fan from each piece's vertex mean made the
+  // energy jump there: differences 7e3 times the gradient.)
   std::vector<Vec3> lattice;
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 5; ++j)
       for (int k = 0; k < 5; ++k) lattice.emplace_back(-0.8 + 0.4 * i, -0.8 + 0.4 * j, -0.8 + 0.4 * k);
-  check_gradient_of(region, *sized.at(2, Derivatives::Total), lattice, 3, "lattice, sized", 0.05, kStep);
+  check_one_sided_of(region, *sized.at(2, Derivatives::Total), lattice, 3, "lattice, sized", 1e-5, kStep);
+  // A user's f that no rule integrates exactly, with its analytic derivatives:
+  // eq. (16) alone is 0.13 off, with the points' motion 2e-7.
+  const ConvexFunction user(
+      "cosh", [](const Vec3& y) { return std::cosh(4 * y.x()) + y.y() * y.y() + 0.5 * y.z() * y.z(); },
+      [](const Vec3& y) { return Vec3(4 * std::sinh(4 * y.x()), 2 * y.y(), y.z()); },
+      [](const Vec3& y) { return Vec3(16 * std::cosh(4 * y.x()), 2, 1).asDiagonal().toDenseMatrix(); });
+  check_gradient_of(region, *OvtModel(user).at(2, Derivatives::Total), uniform_points(box, 150, 3), 3, "cosh", 1e-5, kStep);
 }
 
 TEST_CASE("OVT: Lloyd and L-BFGS decrease E_OVT and converge at the defaults") {
@@ -195,6 +210,9 @@ TEST_CASE("OVT: inputs that are not a convex function are rejected by name") {
   const ConvexFunction nan("nan", [](const Vec3& y) { return y.x() > 0.5 ? NAN : y.squaredNorm(); });
   CHECK_THROWS_WITH(check_convexity(nan, voi), Catch::Contains("'nan': the value or gradient is not finite"));
   CHECK_NOTHROW(check_convexity(make_convex_function("g3", voi), voi));  // semi-definite on z = 0
+  ConvexFunction g3 = make_convex_function("g3", voi);
+  CHECK(g3.polynomial_degree() == 4);
+  CHECK_THROWS_WITH(g3.set_polynomial_degree(-1), Catch::Contains("'g3': a polynomial degree must be >= 0"));
   CHECK_THROWS_AS(OvtModel(make_convex_function("g1", voi)).at(4, Derivatives::Total), InputError);
 }
 

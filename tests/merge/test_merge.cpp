@@ -193,7 +193,7 @@ TEST_CASE("a hierarchical mesh of the torus tiles it after the clip") {
 TEST_CASE("the density fall-off is 1 in the VOI and decays outside it") {
   const Domain torus = load_domain("torus");
   const Field iso = make_field("iso", torus);
-  const Field f = density_falloff(iso, torus, 0.1);
+  const Field f = density_falloff(iso, falloff_factor(torus, 0.1));
   CHECK(f.density(Vec3(1, 0, 0)) == Approx(1.0).epsilon(0.02));       // on the core circle
   CHECK(f.density(Vec3(0, 0, 0)) < 1e-2);                             // in the hole, 0.6 from the surface
   // 0.06 and 0.4 outside the tube (inside the bounding box, where the table lives).

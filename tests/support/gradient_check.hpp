@@ -65,4 +65,32 @@ inline void check_gradient_of(const Region& region, const CellEnergy& e, const s
     }
 }
 
+// Where the cubature energy has a kink (seeds on a lattice, where more than
+// four cells meet at a point and the fans change with any step), its one-sided
+// derivatives differ: each coordinate of the gradient must lie between the
+// forward and the backward difference, within tolerance of the same floor.
+inline void check_one_sided_of(const Region& region, const CellEnergy& e, const std::vector<Vec3>& seeds, int stride,
+                               const std::string& label, double tolerance = 1e-5, double step = 1e-6) {
+  const Evaluation ev = evaluate(region, e, seeds);
+  const Neighbours nb = RestrictedDiagram(region, seeds, e).neighbours();
+  double scale = 0;
+  for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
+  const double h = step * std::cbrt(region.volume() / seeds.size());
+  for (int i = 0; i < static_cast<int>(seeds.size()); i += stride) {
+    const double e0 = local_energy(region, e, seeds, i, nb);
+    for (int j = 0; j < 3; ++j) {
+      std::vector<Vec3> moved = seeds;
+      moved[i][j] = seeds[i][j] + h;
+      const double forward = (local_energy(region, e, moved, i, nb) - e0) / h;
+      moved[i][j] = seeds[i][j] - h;
+      const double backward = (e0 - local_energy(region, e, moved, i, nb)) / h;
+      const double g = ev.gradient[i][j], slack = tolerance * std::max(std::abs(g), 1e-3 * scale);
+      INFO(label << ", seed " << i << ", coordinate " << j << ": forward " << std::setprecision(12) << forward
+                 << ", backward " << backward << ", gradient " << g << ", scale " << scale);
+      CHECK(g >= std::min(forward, backward) - slack);
+      CHECK(g <= std::max(forward, backward) + slack);
+    }
+  }
+}
+
 }  // namespace cvtmesh::test

@@ -29,6 +29,12 @@ class ConvexFunction {
   void set_length_scale(double length);
   /// Whether the gradient and the Hessian are exact (not differences).
   bool analytic() const { return bool(gradient_) && bool(hessian_); }
+  /// The degree of f where it is a polynomial (every built-in), 0 where it is
+  /// not or is not known. Up to 5, OVT's cubature of an unmodulated f is
+  /// exact and eq. (16) alone is its gradient (ovt.hpp), which saves the
+  /// cubature points' motion.
+  int polynomial_degree() const { return polynomial_degree_; }
+  void set_polynomial_degree(int degree);
 
  private:
   std::string name_;
@@ -36,6 +42,7 @@ class ConvexFunction {
   Gradient gradient_;
   Hessian hessian_;
   double length_scale_ = 1;
+  int polynomial_degree_ = 0;
 };
 
 /// A built-in function by name, the paper's (Fig. 4 and 10):

@@ -11,17 +11,20 @@
 //
 // The cells' boundaries are where two tangent planes meet, so moving them
 // changes E_OVT only to second order (the integrand is continuous across
-// them) and the gradient is the cell's own term alone, with no neighbour terms:
+// them) and the exact integral's gradient is the cell's own term alone:
 //   dE/dx_i = - int_{V_i} rho Hess f(x_i) (y - x_i) dy = Hess f(x_i) (m_i x_i - int_{V_i} rho y),   eq. (16)
 // (m_i = int_{V_i} rho); the optimum puts each site at its cell's rho-weighted
 // barycentre, which Lloyd's iteration does. m_i Hess f(x_i) is the block that
 // preconditions the descent (the second derivative of E_OVT in x_i with the
 // cell held fixed).
 //
-// The integrals are cubature on the fan of tetrahedra from each piece's
-// vertex mean, of degree 5: exact for rho = 1 and f a polynomial of degree
-// up to 5 (every built-in function), so that the gradient is exactly that of
-// the energy computed.
+// The integrals are cubature of degree 5 on the fan of tetrahedra from x_i
+// and its feet on the faces' planes: exact for rho = 1 and f a polynomial of
+// degree up to 5 (every built-in function, ConvexFunction::polynomial_degree),
+// where eq. (16) is the gradient of the energy computed. Elsewhere (a density
+// modulation, a user's f) the gradient returned is the derivative of the
+// cubature energy itself: eq. (16)'s term plus the motion of the cubature
+// points with the cells, whose share the exact integral cancels.
 #pragma once
 #include <array>
 #include <memory>
@@ -51,6 +54,10 @@ class OvtModel : public EnergyModel {
   const ConvexFunction& function() const { return f_; }
   /// rho(y), 1 where no modulation was given.
   double density(const Vec3& y) const { return rho_ ? rho_(y) : 1.0; }
+  /// Whether a modulation rho was given.
+  bool modulated() const { return bool(rho_); }
+  /// grad rho at y, where rho = density(y), by differences; zero where no modulation was given.
+  Vec3 density_gradient(const Vec3& y, double rho) const;
   /// The Lp-CVT field (p = 2, isotropic) whose optimal cells have the sizes
   /// of OVT's, |V| ~ (rho^3 det Hess f)^(-1/5) (eq. 24): density
   /// rho (det Hess f)^(1/3), for drawing the first seeds and for sharing
