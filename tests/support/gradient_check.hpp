@@ -44,6 +44,21 @@ inline double local_difference(const Region& region, const CellEnergy& e, std::v
   return (fp - fm) / (2 * h);
 }
 
+// The gradient at the seeds, the diagram's neighbours, the largest component
+// (the floor's scale) and the differences' step, `step` times the cell size.
+struct GradientAt {
+  GradientAt(const Region& region, const CellEnergy& e, const std::vector<Vec3>& seeds, double step)
+      : ev(evaluate(region, e, seeds)),
+        nb(RestrictedDiagram(region, seeds, e).neighbours()),
+        h(step * std::cbrt(region.volume() / seeds.size())) {
+    for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
+  }
+  Evaluation ev;
+  Neighbours nb;
+  double h;
+  double scale = 0;
+};
+
 // |fd - g| <= tolerance max(|g|, 1e-3 max |g|) for every coordinate of every
 // `stride`-th seed: the gradient is that of the energy that is computed.
 // step: of the differences, relative to the cell size (see local_difference;
@@ -51,11 +66,10 @@ inline double local_difference(const Region& region, const CellEnergy& e, std::v
 // smooth over larger steps, which keep rounding out of the difference).
 inline void check_gradient_of(const Region& region, const CellEnergy& e, const std::vector<Vec3>& seeds, int stride,
                               const std::string& label, double tolerance = 1e-5, double step = 1e-6) {
-  const Evaluation ev = evaluate(region, e, seeds);
-  const Neighbours nb = RestrictedDiagram(region, seeds, e).neighbours();
-  double scale = 0;
-  for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
-  const double h = step * std::cbrt(region.volume() / seeds.size());
+  const GradientAt at(region, e, seeds, step);
+  const Evaluation& ev = at.ev;
+  const Neighbours& nb = at.nb;
+  const double scale = at.scale, h = at.h;
   for (int i = 0; i < static_cast<int>(seeds.size()); i += stride)
     for (int j = 0; j < 3; ++j) {
       const double fd = local_difference(region, e, seeds, i, j, h, nb);
@@ -71,11 +85,10 @@ inline void check_gradient_of(const Region& region, const CellEnergy& e, const s
 // forward and the backward difference, within tolerance of the same floor.
 inline void check_one_sided_of(const Region& region, const CellEnergy& e, const std::vector<Vec3>& seeds, int stride,
                                const std::string& label, double tolerance = 1e-5, double step = 1e-6) {
-  const Evaluation ev = evaluate(region, e, seeds);
-  const Neighbours nb = RestrictedDiagram(region, seeds, e).neighbours();
-  double scale = 0;
-  for (const Vec3& g : ev.gradient) scale = std::max(scale, g.cwiseAbs().maxCoeff());
-  const double h = step * std::cbrt(region.volume() / seeds.size());
+  const GradientAt at(region, e, seeds, step);
+  const Evaluation& ev = at.ev;
+  const Neighbours& nb = at.nb;
+  const double scale = at.scale, h = at.h;
   for (int i = 0; i < static_cast<int>(seeds.size()); i += stride) {
     const double e0 = local_energy(region, e, seeds, i, nb);
     for (int j = 0; j < 3; ++j) {
