@@ -49,40 +49,43 @@ void ConvexFunction::set_polynomial_degree(int degree) {
 }
 
 ConvexFunction make_convex_function(const std::string& spec, const Domain& domain) {
+  auto of_degree = [](int degree, ConvexFunction f) {
+    f.set_polynomial_degree(degree);
+    return f;
+  };
   auto built = [&]() -> ConvexFunction {
     if (spec == "g1")
-      return ConvexFunction(
+      return of_degree(2, ConvexFunction(
           spec, [](const Vec3& y) { return 4 * y.x() * y.x() + y.y() * y.y() + y.z() * y.z(); },
           [](const Vec3& y) { return Vec3(8 * y.x(), 2 * y.y(), 2 * y.z()); },
-          [](const Vec3&) { return Mat3(Vec3(8, 2, 2).asDiagonal()); });
+          [](const Vec3&) { return Mat3(Vec3(8, 2, 2).asDiagonal()); }));
     if (spec == "g2") {
       const Vec3 c(3, 3, 3);
-      return ConvexFunction(
+      return of_degree(4, ConvexFunction(
           spec, [c](const Vec3& y) { return y.array().square().square().sum() + (y - c).squaredNorm(); },
           [c](const Vec3& y) { return Vec3(4 * y.array().cube().matrix() + 2 * (y - c)); },
-          [](const Vec3& y) { return Mat3((12 * y.array().square() + 2).matrix().asDiagonal()); });
+          [](const Vec3& y) { return Mat3((12 * y.array().square() + 2).matrix().asDiagonal()); }));
     }
     if (spec == "g3")
-      return ConvexFunction(
+      return of_degree(4, ConvexFunction(
           spec, [](const Vec3& y) { return y.x() * y.x() + y.y() * y.y() + y.z() * y.z() * y.z() * y.z(); },
           [](const Vec3& y) { return Vec3(2 * y.x(), 2 * y.y(), 4 * y.z() * y.z() * y.z()); },
-          [](const Vec3& y) { return Mat3(Vec3(2, 2, 12 * y.z() * y.z()).asDiagonal()); });
+          [](const Vec3& y) { return Mat3(Vec3(2, 2, 12 * y.z() * y.z()).asDiagonal()); }));
     if (spec.rfind("aspect:", 0) == 0) {
       std::istringstream in(spec.substr(7));
       double a = 0;
       if (!(in >> a) || !(in >> std::ws).eof() || !(a > 0) || !std::isfinite(a))
         throw InputError("convex function '" + spec + "': aspect:A needs a positive number A");
       const double a2 = a * a;
-      return ConvexFunction(
+      return of_degree(2, ConvexFunction(
           spec, [a2](const Vec3& y) { return a2 * y.x() * y.x() + y.y() * y.y() + y.z() * y.z(); },
           [a2](const Vec3& y) { return Vec3(2 * a2 * y.x(), 2 * y.y(), 2 * y.z()); },
-          [a2](const Vec3&) { return Mat3(Vec3(2 * a2, 2, 2).asDiagonal()); });
+          [a2](const Vec3&) { return Mat3(Vec3(2 * a2, 2, 2).asDiagonal()); }));
     }
     throw InputError("unknown convex function '" + spec + "' (expected g1, g2, g3 or aspect:A)");
   };
   ConvexFunction f = built();
   if (domain.diagonal() > 0) f.set_length_scale(domain.diagonal());
-  f.set_polynomial_degree(spec == "g2" || spec == "g3" ? 4 : 2);
   return f;
 }
 
