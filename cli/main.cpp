@@ -402,7 +402,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--gradient-tolerance", ra.gradient_tolerance,
                       "... or when |grad E| falls below this times its value at the stage's start; 0 disables")
       ->capture_default_str();
-  run_cmd->add_option("--tolerance", ra.tolerance, "... or when seeds move less than this times (V/N)^(1/3)")
+  run_cmd->add_option("--tolerance", ra.tolerance, "... or when no seed moved more than this times (V/N)^(1/3) in the last 10 iterations")
       ->capture_default_str();
   run_cmd->add_option("--descent", ra.descent, "lbfgs | steepest")->capture_default_str();
   run_cmd->add_option("--time-limit", ra.time_limit,

@@ -1,6 +1,7 @@
 #include "cvtmesh/engine/descent.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <deque>
 
@@ -83,8 +84,10 @@ void clip_to_balls(Vector& d, const Vector& x, const Balls& balls) {
     const Vec3 di = d.segment<3>(3 * i), e = x.segment<3>(3 * i) - balls.centre[i];
     const double a = di.squaredNorm(), b = e.dot(di), c = e.squaredNorm() - balls.radius[i] * balls.radius[i];
     if (a == 0) continue;
-    // Largest t with |e + t d|^2 <= r^2: the positive root of a t^2 + 2 b t + c.
-    const double t = c >= 0 ? 0.0 : (-b + std::sqrt(std::max(0.0, b * b - a * c))) / a;
+    // Largest t with |e + t d|^2 <= r^2: the larger root of a t^2 + 2 b t + c,
+    // positive inside the ball, and for a seed on its sphere (c = 0 up to
+    // rounding) that moves inwards (b < 0); none for one that moves outwards.
+    const double t = std::max(0.0, (-b + std::sqrt(std::max(0.0, b * b - a * c))) / a);
     if (t < 2) d.segment<3>(3 * i) *= 0.5 * t;
   }
 }
@@ -195,17 +198,26 @@ struct ConvergenceTest {
   double step_tolerance;
   double initial_gradient;
   std::vector<double> energy;  // at the stage's start, then after each iteration
+  std::vector<double> displacement;  // after each iteration
 
-  Criterion check(double e, double grad_norm, double displacement) {
+  Criterion check(double e, double grad_norm, double step) {
     energy.push_back(e);
+    displacement.push_back(step);
     if (energy_stalled(energy, options)) return Criterion::Energy;
     if (grad_norm <= options.gradient_tolerance * initial_gradient) return Criterion::Gradient;
-    if (displacement < step_tolerance) return Criterion::Displacement;
+    if (seeds_at_rest(displacement, options, step_tolerance)) return Criterion::Displacement;
     return Criterion::None;
   }
 };
 
 }  // namespace
+
+bool seeds_at_rest(const std::vector<double>& displacement, const SolverOptions& options, double step_tolerance) {
+  const std::size_t w = static_cast<std::size_t>(std::max(options.window, 1));
+  if (displacement.size() < w) return false;
+  return std::all_of(displacement.end() - static_cast<std::ptrdiff_t>(w), displacement.end(),
+                     [step_tolerance](double d) { return d < step_tolerance; });
+}
 
 bool energy_stalled(const std::vector<double>& energy, const SolverOptions& options) {
   if (energy.empty()) return false;
@@ -232,7 +244,7 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
   std::uint64_t h0_topology = ev.topology;
   std::deque<std::pair<Vector, Vector>> pairs;  // (s, y), newest last
   result.status = Termination::MaxIterations;
-  ConvergenceTest test{options, step_tolerance, gradient_norm(g), {ev.energy}};
+  ConvergenceTest test{options, step_tolerance, gradient_norm(g), {ev.energy}, {}};
   double last_decrease = 0;  // of the energy, by the last accepted step
   for (int it = 1; it <= options.max_iterations; ++it) {
     if (g.squaredNorm() == 0) {
@@ -277,6 +289,17 @@ StageResult descend(std::vector<Vec3>& seeds, const Objective& objective, const 
     const bool ok = ls.run(accepted);
     result.evaluations += ls.evaluations;
     if (!ok) {
+      // Seeds that no step moves to a lower energy and that had come to rest
+      // (the last step below the tolerance), or that their balls hold (the
+      // constrained direction moves none of them by the tolerance), have
+      // converged: in a merge the clipped steps shrink to nothing once the
+      // seeds lie against their balls.
+      const bool rested = !test.displacement.empty() && test.displacement.back() < step_tolerance;
+      if (rested || LineSearch::alpha_max * max_block_norm(d) < step_tolerance) {
+        result.status = Termination::Converged;
+        result.criterion = Criterion::Displacement;
+        break;
+      }
       result.status = Termination::LineSearchFailed;
       break;
     }
@@ -320,7 +343,7 @@ StageResult lloyd(std::vector<Vec3>& seeds, const Region& region, const CellEner
                   const std::function<bool(const IterationRecord&)>& record) {
   StageResult result;
   result.status = Termination::MaxIterations;
-  ConvergenceTest test{options, step_tolerance, 0.0, {}};  // no gradient test for Lloyd
+  ConvergenceTest test{options, step_tolerance, 0.0, {}, {}};  // no gradient test for Lloyd
   for (int it = 1; it <= options.lloyd_iterations; ++it) {
     const Evaluation ev = evaluate(region, dens, seeds);
     ++result.evaluations;

@@ -64,6 +64,39 @@ void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3
   }
 }
 
+// An isotropic field, M = rho^(1/p) I (eq. 10 with D P = I): the integrand
+// |M (y - x_i)|_p^p = rho(y) sum_k (y - x_i)_k^p needs neither M nor its
+// root, and df/dy = p rho (y - x_i)^(p-1) + grad(rho) sum_k (y - x_i)_k^p.
+void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4],
+                            double vol, bool gradient, bool second, CellSums& sums, cell_motion::TetTerms& terms) {
+  CellIntegrals& out = sums.out;
+  for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
+    const auto& l = rule.barycentric[pt];
+    const Vec3 y = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
+    const DensityJet d = gradient ? field.density_jet(y) : DensityJet{field.density(y), Vec3::Zero()};
+    const double w = vol * rule.weight[pt];
+    const Vec3 dy = y - xi;
+    const Eigen::Array3d a = dy.array();
+    const Eigen::Array3d a2 = even_power(a, p - 2);  // componentwise dy^(p-2)
+    const Eigen::Array3d a1 = a2 * a;                 // dy^(p-1)
+    const double sum = (a1 * a).sum();
+    const double f = d.rho * sum;
+    out.energy += w * f;
+    out.volume += w;
+    out.mass += w * d.rho;
+    out.moment += (w * d.rho) * y;
+    sums.first_moment += w * dy;
+    if (second) sums.second_moment.noalias() += (w * dy) * dy.transpose();
+    if (!gradient) continue;
+    const Vec3 u = d.rho * a1.matrix();
+    out.gradient -= (w * p) * u;  // df/dx_i
+    out.hessian.diagonal() += (a2 * (w * p * (p - 1) * d.rho)).matrix();  // eq. (6)
+    const Vec3 g = p * u + sum * d.gradient;  // df/dy
+    terms.sum_f += rule.weight[pt] * f;
+    for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule.weight[pt] * l[j]) * g;
+  }
+}
+
 // The foot a of x_i on a face's plane, and how dE/da reaches the seeds: on a
 // bisector a = (x_i + x_k) / 2 (da/dx_i = da/dx_k = I / 2); on a fixed plane
 // the projection of x_i (da/dx_i = I - n n^T / |n|^2).
@@ -258,6 +291,7 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
                        gradient, second, neighbours, cross);
     return finish(sums, xi, second);
   }
+  const bool isotropic = field_.isotropic();
   thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
   thread_local VertexFaces faces;
   for (const ConvexCell& piece : pieces) {
@@ -277,7 +311,8 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
         const Vec3 t[4] = {xi, a, piece.vertex(ib), piece.vertex(id)};
         const double vol = tet_volume(t[0], t[1], t[2], t[3]);
         cell_motion::TetTerms terms;
-        cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
+        if (isotropic) cubature_tet_isotropic(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
+        else cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
         if (gradient) cell_motion::add_tet_terms(t, vol, terms, own, dEda, dEdv[ib], dEdv[id]);
       }
       if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);

@@ -37,18 +37,37 @@ Field Field::uniform(std::string name, const Mat3& M) {
   return f;
 }
 
+namespace {
+Field::DensityWithGradient paired(const Field::Scalar& rho, const Field::Gradient& grad_rho) {
+  if (!grad_rho) return {};
+  return [rho, grad_rho](const Vec3& y) { return DensityJet{rho(y), grad_rho(y)}; };
+}
+}  // namespace
+
 Field Field::isotropic(std::string name, Scalar rho, Gradient grad_rho) {
+  DensityWithGradient density = paired(rho, grad_rho);
+  return isotropic(std::move(name), std::move(rho), std::move(density));
+}
+
+Field Field::isotropic(std::string name, Scalar rho, DensityWithGradient density) {
   Field f(std::move(name), std::move(rho), [](const Vec3&) -> Mat3 { return Mat3::Identity(); },
           [](const Vec3&) -> Vec3 { return Vec3::Ones(); });
   f.isotropic_ = true;
-  f.grad_rho_ = std::move(grad_rho);
+  f.density_jet_ = std::move(density);
   return f;
 }
 
 Field Field::framed(std::string name, Scalar rho, Gradient grad_rho, FrameWithDerivatives frame, const Vec3& mu) {
+  DensityWithGradient density = paired(rho, grad_rho);
+  return framed(std::move(name), std::move(rho), std::move(density), std::move(frame), mu);
+}
+
+Field Field::framed(std::string name, Scalar rho, DensityWithGradient density, FrameWithDerivatives frame,
+                    const Vec3& mu) {
+  if (!density) throw InputError("field '" + name + "': a framed field needs its density's gradient");
   Field f(std::move(name), std::move(rho), [frame](const Vec3& y) { return frame(y).P; },
           [mu](const Vec3&) { return mu; });
-  f.grad_rho_ = std::move(grad_rho);
+  f.density_jet_ = std::move(density);
   f.frame_jet_ = std::move(frame);
   f.constant_mu_ = mu;
   return f;
@@ -86,6 +105,33 @@ double Field::density(const Vec3& y) const {
   return rho;
 }
 
+double Field::difference_step(const Vec3& y) const {
+  // 1e-7 of the field's length (small, so that few points straddle a kink
+  // such as the cylinder field's clamp), and enough ulps of y to be resolved.
+  return std::max(1e-7 * length_scale_, 1e-9 * y.cwiseAbs().maxCoeff());
+}
+
+DensityJet Field::density_jet(const Vec3& y) const {
+  if (uniform_) return DensityJet{constant_.rho, Vec3::Zero()};
+  DensityJet d;
+  if (density_jet_) {
+    d = density_jet_(y);
+    if (!(d.rho > 0) || !std::isfinite(d.rho))
+      reject(y, "density " + std::to_string(d.rho) + " is not positive and finite");
+  } else {
+    d.rho = density(y);
+    const double h = difference_step(y);
+    for (int m = 0; m < 3; ++m) {
+      Vec3 a = y, b = y;
+      a[m] += h;
+      b[m] -= h;
+      d.gradient[m] = (rho_(a) - rho_(b)) / (a[m] - b[m]);
+    }
+  }
+  if (!d.gradient.allFinite()) reject(y, "the density's gradient is not finite");
+  return d;
+}
+
 FieldSample Field::evaluate(const Vec3& y, int p) const {
   FieldSample s;
   s.rho = rho_(y);
@@ -110,7 +156,8 @@ FieldJet Field::jet(const Vec3& y, int p) const {
     // M = s D P / N, s = rho^(1/p), N = ||D P||: dM = (ds D P + s D dP) / N - M dN / N,
     // ds = s grad(rho) / (p rho); dN = 0 for max mu, else its envelope derivative.
     const FrameJet f = frame_jet_(y);
-    j.value.rho = rho_(y);
+    const DensityJet d = density_jet(y);
+    j.value.rho = d.rho;
     const Mat3 DP = constant_mu_.asDiagonal() * f.P;
     double norm = constant_mu_.maxCoeff();
     std::array<double, 3> dnorm{0, 0, 0};
@@ -122,34 +169,25 @@ FieldJet Field::jet(const Vec3& y, int p) const {
     const double scale = root(j.value.rho, p) / norm;
     j.value.M = scale * DP;
     check(j.value, y);
-    const Vec3 g = grad_rho_(y);
-    if (!g.allFinite()) reject(y, "the density's gradient is not finite");
     for (int m = 0; m < 3; ++m)
-      j.dM[m] = scale * constant_mu_.asDiagonal() * f.dP[m] + j.value.M * (g[m] / (p * j.value.rho) - dnorm[m] / norm);
+      j.dM[m] = scale * constant_mu_.asDiagonal() * f.dP[m] +
+                j.value.M * (d.gradient[m] / (p * j.value.rho) - dnorm[m] / norm);
+    return j;
+  }
+  if (uniform_) {
+    j.value = constant_;
+    return j;
+  }
+  if (isotropic_) {
+    // M = rho^(1/p) I: dM/dy_m = M (d rho/dy_m) / (p rho).
+    const DensityJet d = density_jet(y);
+    j.value.rho = d.rho;
+    j.value.M = Mat3::Identity() * root(d.rho, p);
+    for (int m = 0; m < 3; ++m) j.dM[m] = j.value.M * (d.gradient[m] / (p * d.rho));
     return j;
   }
   j.value = sample(y, p);
-  if (uniform_) return j;
-  // The step: 1e-7 of the field's length (small, so that few points straddle a
-  // kink such as the cylinder field's clamp), and enough ulps of y to be resolved.
-  const double h = std::max(1e-7 * length_scale_, 1e-9 * y.cwiseAbs().maxCoeff());
-  if (isotropic_) {
-    // M = rho^(1/p) I: dM/dy_m = M (d rho/dy_m) / (p rho).
-    Vec3 g;
-    if (grad_rho_) {
-      g = grad_rho_(y);
-    } else {
-      for (int m = 0; m < 3; ++m) {
-        Vec3 a = y, b = y;
-        a[m] += h;
-        b[m] -= h;
-        g[m] = (rho_(a) - rho_(b)) / (a[m] - b[m]);
-      }
-    }
-    if (!g.allFinite()) reject(y, "the density's gradient is not finite");
-    for (int m = 0; m < 3; ++m) j.dM[m] = j.value.M * (g[m] / (p * j.value.rho));
-    return j;
-  }
+  const double h = difference_step(y);
   if (frame_ && normalisation_ == Normalisation::InducedNorm) {
     // M = s A / N(A), A = D P, s = rho^(1/p): A and s differenced, and N's
     // derivative by the envelope theorem, so that the norm is solved once.
@@ -236,13 +274,14 @@ double levy_density(const Vec3& y) {
   return std::exp(-20.0 * y.squaredNorm()) + 0.05 * s * s;
 }
 
-// grad of levy_density.
-Vec3 levy_density_gradient(const Vec3& y) {
+// levy_density and its gradient, sharing the sines and the exponential.
+DensityJet levy_density_jet(const Vec3& y) {
   const Vec3 sn(std::sin(M_PI * y.x()), std::sin(M_PI * y.y()), std::sin(M_PI * y.z()));
   const Vec3 cs(std::cos(M_PI * y.x()), std::cos(M_PI * y.y()), std::cos(M_PI * y.z()));
   const double s = sn.prod();
+  const double e = std::exp(-20.0 * y.squaredNorm());
   const Vec3 ds = M_PI * Vec3(cs.x() * sn.y() * sn.z(), sn.x() * cs.y() * sn.z(), sn.x() * sn.y() * cs.z());
-  return -40.0 * std::exp(-20.0 * y.squaredNorm()) * y + 0.1 * s * ds;
+  return DensityJet{e + 0.05 * s * s, -40.0 * e * y + 0.1 * s * ds};
 }
 
 // The fixed rotation of BD: 30 degrees about (1, 2, 3)/|.|, chosen to break
@@ -255,7 +294,7 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
   const std::string name = spec.substr(0, spec.find(':'));
   const Vec3 centre = domain.bounding_box().center();
   auto one = [](const Vec3&) { return 1.0; };
-  auto zero = [](const Vec3&) -> Vec3 { return Vec3::Zero(); };
+  auto unit_density = [](const Vec3&) { return DensityJet{1.0, Vec3::Zero()}; };
   const std::array<Vec3, 3> unit = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
   // rho = 1 and a constant frame: eq. (10) gives a constant M.
   auto constant_field = [&](const std::string& name, const Vec3& mu) {
@@ -266,7 +305,7 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
   if (spec == "constant") return constant_field("constant", Vec3(1, 2, 2));
   if (name == "radial") {
     const Vec3 c = parse_point(spec, centre);
-    return Field::framed("radial", one, zero, [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); },
+    return Field::framed("radial", one, unit_density, [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); },
                          Vec3::Ones());
   }
   if (name == "well") {
@@ -276,12 +315,14 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
     const Vec3 c = parse_point(spec, centre);
     const double L2 = std::pow(domain.diagonal() / 2, 2);
     return Field::framed("well", [c, L2](const Vec3& y) { return 1.05 - (y - c).squaredNorm() / L2; },
-                         [c, L2](const Vec3& y) -> Vec3 { return -2 * (y - c) / L2; },
+                         [c, L2](const Vec3& y) {
+                           return DensityJet{1.05 - (y - c).squaredNorm() / L2, -2 * (y - c) / L2};
+                         },
                          [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); }, Vec3::Ones());
   }
   if (spec == "levy")
     // Test 1: density on [-1,1]^3 with facets oriented towards the origin.
-    return Field::framed("levy", levy_density, levy_density_gradient,
+    return Field::framed("levy", levy_density, levy_density_jet,
                          [unit](const Vec3& y) { return radial_frame_jet(y, unit); }, Vec3::Ones());
   if (spec == "periodic" || spec == "periodic-radial") {
     // BD / Test 5: the Test 1 density, rescaled from the domain's box onto
@@ -292,14 +333,17 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
     const Box b = domain.bounding_box();
     const Mat3 R = bd_rotation();
     const Vec3 lo = b.lo, ext = b.hi - b.lo;
-    auto map = [=](const Vec3& y) -> Vec3 { return R * Vec3((2 * (y - lo).cwiseQuotient(ext)).array() - 1.0); };
+    const Vec3 du = (2 * ext.cwiseInverse()).eval();  // d(2 (y - lo) / ext - 1)/dy
+    auto map = [=](const Vec3& y) -> Vec3 { return R * Vec3((y - lo).cwiseProduct(du).array() - 1.0); };
     auto rho = [=](const Vec3& y) { return levy_density(map(y)); };
-    auto grad_rho = [=](const Vec3& y) -> Vec3 {
-      return (R.transpose() * levy_density_gradient(map(y))).cwiseQuotient(ext / 2);
+    auto rho_jet = [=](const Vec3& y) {
+      DensityJet d = levy_density_jet(map(y));
+      d.gradient = (R.transpose() * d.gradient).cwiseProduct(du);
+      return d;
     };
     if (spec == "periodic-radial") {
-      const std::array<Vec3, 3> dmap = {R.col(0) * (2 / ext.x()), R.col(1) * (2 / ext.y()), R.col(2) * (2 / ext.z())};
-      return Field::framed("periodic-radial", rho, grad_rho,
+      const std::array<Vec3, 3> dmap = {R.col(0) * du.x(), R.col(1) * du.y(), R.col(2) * du.z()};
+      return Field::framed("periodic-radial", rho, rho_jet,
                            [=](const Vec3& y) {
                              Field::FrameJet f = radial_frame_jet(map(y), dmap);
                              f.P *= R;
@@ -308,7 +352,7 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
                            },
                            Vec3::Ones());
     }
-    return Field::isotropic("periodic", rho, grad_rho);
+    return Field::isotropic("periodic", rho, rho_jet);
   }
   if (spec == "cylinder") {
     // Test 2: axis z; d = distance to it. mu_1 = 1 along the axis,

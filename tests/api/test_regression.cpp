@@ -235,14 +235,15 @@ TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by 
   // in its bounding box; over sampling seeds 1-4 the exact energy spreads by
   // 3% (4.88e-07 to 5.04e-07), so the stored energies pin one sampling and
   // the 1% bound compares the methods on it.
-  check_methods("torus:1,0.17", "constant", 1000, {4.95842216216193e-07, 4.9583890417341143e-07, 4.9447890043480075e-07}, 1.01);
+  check_methods("torus:1,0.17", "constant", 1000, {4.95842216216193e-07, 4.9583890417341143e-07, 4.9441590541410114e-07}, 1.01);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {
-  // The exact method's own energy spreads by 1.4% over initial samplings 1-4
-  // (2.040e-08 to 2.069e-08), the hierarchical one's by 1.7%, and their ratio
-  // by sampling is 1.0115, 0.9845, 0.9956 and 0.9860: one pair's ratio is
-  // noise at the 1% bound, so the energies are averaged over two samplings.
-  check_methods("box", "periodic", 1000, {2.0268018394858833e-08, 2.0985110485733281e-08, 2.0438037290850563e-08}, 1.01,
+  // The exact method's own energy spreads by 0.8% over initial samplings 1-4
+  // (2.033e-08 to 2.050e-08), the hierarchical one's by 0.6%, and their ratio
+  // by sampling is 1.0050, 0.9934, 0.9984 and 0.9947 (an earlier build's
+  // were 1.0115, 0.9845, 0.9956 and 0.9860): one pair's ratio can be noise at
+  // the 1% bound, so the energies are averaged over two samplings.
+  check_methods("box", "periodic", 1000, {2.0329062377826649e-08, 2.0985110485733281e-08, 2.0430854875710197e-08}, 1.01,
                 {2});
 }

@@ -245,6 +245,38 @@ TEST_CASE("for a uniform M the closed-form moments equal the cubature, for p = 2
   }
 }
 
+TEST_CASE("an isotropic field integrated as rho sum (y - x)^p equals the same field given as the matrix rho^(1/p) I") {
+  // The periodic field of BD (isotropic: its own path, with its density's
+  // value and gradient from one call) against its density behind a matrix
+  // callable (M and dM/dy sampled and differenced like any user's field).
+  const Domain torus = make_torus(1.0, 0.4, 500);
+  const Region region = Region::voi(torus);
+  const Field periodic = make_field("periodic", torus);
+  REQUIRE(periodic.isotropic());
+  Field matrix("matrix", [&periodic](const Vec3& y) { return periodic.density(y); },
+               [&periodic](const Vec3& y, int p) -> Mat3 { return std::pow(periodic.density(y), 1.0 / p) * Mat3::Identity(); });
+  matrix.set_length_scale(periodic.length_scale());
+  REQUIRE_FALSE(matrix.isotropic());
+  const std::vector<Vec3> seeds = sample_seeds(torus, periodic, 120, 43);
+  for (int p : {2, 4, 6}) {
+    INFO("p = " << p);
+    const Evaluation a = evaluate(region, LpEnergy(periodic, p, 1, Derivatives::Gradient, Moments::Second), seeds);
+    const Evaluation b = evaluate(region, LpEnergy(matrix, p, 1, Derivatives::Gradient, Moments::Second), seeds);
+    const Evaluation e = evaluate(region, LpEnergy(periodic, p, 1, Derivatives::None), seeds);
+    CHECK(a.energy == Approx(b.energy).epsilon(1e-12));
+    CHECK(e.energy == Approx(a.energy).epsilon(1e-14));  // with and without derivatives: the same integrand
+    double scale = 0;
+    for (const Vec3& g : b.gradient) scale = std::max(scale, g.norm());
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      // b's dM/dy is differenced (step 1e-7 of the length): agreement to about 1e-8.
+      CHECK((a.gradient[i] - b.gradient[i]).norm() <= 1e-6 * scale);
+      CHECK((a.cell[i].hessian - b.cell[i].hessian).norm() <= 1e-10 * b.cell[i].hessian.norm());
+      CHECK(a.cell[i].mass == Approx(b.cell[i].mass).epsilon(1e-12));
+      CHECK((a.cell[i].covariance - b.cell[i].covariance).norm() <= 1e-10 * b.cell[i].covariance.norm() + 1e-300);
+    }
+  }
+}
+
 TEST_CASE("the total gradient of an isotropic field at p = 2 is eq. (3)'s, equal to the sum of the exact derivatives") {
   const Domain torus = make_torus(1, 0.4, 1500);
   const Region region = Region::voi(torus);

@@ -130,6 +130,30 @@ TEST_CASE("a field's derivative matches central differences of its matrix") {
   }
 }
 
+TEST_CASE("a density's gradient, given, combined with its value or differenced, matches central differences") {
+  const Domain cube = make_cube_grid(2);
+  const Field periodic = make_field("periodic", cube);  // value and gradient from one call
+  const auto rho = [&periodic](const Vec3& y) { return periodic.density(y); };
+  Field differenced = Field::isotropic("differenced", rho);  // no gradient given
+  differenced.set_length_scale(periodic.length_scale());
+  for (const Vec3& y : {Vec3(0.3, 0.6, 0.2), Vec3(0.8, 0.1, 0.45), Vec3(0.52, 0.47, 0.9)}) {
+    const DensityJet a = periodic.density_jet(y), b = differenced.density_jet(y);
+    CHECK(a.rho == Approx(periodic.density(y)).epsilon(1e-14));  // the combined call gives the same value
+    Vec3 fd;
+    for (int m = 0; m < 3; ++m) {
+      Vec3 u = y, v = y;
+      u[m] += 1e-5;
+      v[m] -= 1e-5;
+      fd[m] = (rho(u) - rho(v)) / 2e-5;
+    }
+    CHECK((a.gradient - fd).norm() <= 1e-6 * fd.norm());
+    CHECK((b.gradient - fd).norm() <= 1e-6 * fd.norm());
+  }
+  const auto frame = [](const Vec3&) { return Field::FrameJet{Mat3::Identity(), {Mat3::Zero(), Mat3::Zero(), Mat3::Zero()}}; };
+  CHECK_THROWS_WITH(Field::framed("bare", rho, Field::DensityWithGradient{}, frame, Vec3::Ones()),
+                    Catch::Contains("field 'bare'") && Catch::Contains("density's gradient"));
+}
+
 TEST_CASE("normalisations are named max and pnorm") {
   CHECK(parse_normalisation("max") == Normalisation::MaxMagnitude);
   CHECK(parse_normalisation("pnorm") == Normalisation::InducedNorm);

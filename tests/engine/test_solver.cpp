@@ -143,6 +143,57 @@ TEST_CASE("the energy test waits out a stall shorter than a quarter of the stage
   CHECK_THROWS_AS(opt.validate(), InputError);
 }
 
+TEST_CASE("the displacement test waits for the seeds to rest over a window, not for one short step") {
+  SolverOptions opt;  // window 10
+  REQUIRE(opt.window == 10);
+  const double tol = 1e-3;
+  // A descent whose line search took one short step (after a small decrease
+  // the first trial step is small too) and then moved on.
+  std::vector<double> steps(30, 1e-2);
+  steps[12] = 1e-4;
+  for (std::size_t n = 1; n <= steps.size(); ++n)
+    CHECK_FALSE(seeds_at_rest({steps.begin(), steps.begin() + n}, opt, tol));
+  // Seeds that came to rest: the test holds at the tenth short step, not before.
+  steps.assign(20, 1e-2);
+  steps.insert(steps.end(), 15, 1e-5);
+  int first = -1;
+  for (std::size_t n = 1; n <= steps.size() && first < 0; ++n)
+    if (seeds_at_rest({steps.begin(), steps.begin() + n}, opt, tol)) first = static_cast<int>(n);
+  CHECK(first == 30);
+  // Fewer iterations than the window: never at rest.
+  CHECK_FALSE(seeds_at_rest({1e-9, 1e-9}, opt, tol));
+}
+
+TEST_CASE("seeds held by small balls come to rest against them: the descent converges, it does not fail") {
+  // As in a merge: each seed may move a small fraction of the spacing. Once
+  // the seeds lie on their spheres and the energy pushes them outwards, the
+  // clipped direction vanishes and the line search finds no lower energy.
+  // Before this was called convergence, both cases ended line_search_failed
+  // (after 1 and 3 iterations).
+  const Domain cube = make_cube_grid(3);
+  const Field field = make_field("radial", cube);
+  const Region region = Region::voi(cube);
+  const LpEnergy energy(field, 4);
+  for (const double fraction : {1e-2, 3e-3}) {
+    std::vector<Vec3> x = sample_seeds(cube, field, 80, 37);
+    const double h = std::cbrt(cube.volume() / x.size());
+    Balls balls;
+    balls.centre = x;
+    balls.radius.assign(x.size(), fraction * h);
+    SolverOptions opt;
+    opt.p = 4;
+    const StageResult r = descend(x, full_objective(region, energy), region.box, 4, opt, opt.tolerance * h,
+                                  [](const IterationRecord&) { return true; }, &balls);
+    INFO("balls of " << fraction << " of the spacing: " << r.iterations << " iterations, status "
+                     << to_string(r.status));
+    CHECK(r.status == Termination::Converged);
+    CHECK(r.criterion == Criterion::Displacement);
+    CHECK(r.final_energy < r.initial_energy);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      CHECK((x[i] - balls.centre[i]).norm() <= balls.radius[i] * (1 + 1e-12));
+  }
+}
+
 TEST_CASE("a stage stops at the first convergence test that holds, and says which") {
   const Domain cube = make_cube_grid(3);
   const Field field = make_field("radial", cube);
@@ -169,6 +220,13 @@ TEST_CASE("a stage stops at the first convergence test that holds, and says whic
     CHECK(r.stages[0].criterion == Criterion::Gradient);
     CHECK(r.history.back().grad_norm <= r.history.front().grad_norm * 1.0 + 1e-300);
     CHECK(r.stages[0].iterations < opt.max_iterations);
+  }
+  SECTION("displacement: a tolerance larger than any step stops after one window") {
+    opt.energy_tolerance = 0;
+    opt.tolerance = 1e6;
+    const SolveResult r = optimise(start, region, field, opt);
+    CHECK(r.stages[0].criterion == Criterion::Displacement);
+    CHECK(r.stages[0].iterations == opt.window);
   }
   SECTION("no test enabled: the cap ends the stage") {
     opt.energy_tolerance = 0;

@@ -39,6 +39,12 @@ struct Balls {
 /// of its k iterations the energy fell by at most w * energy_tolerance * |E_k|.
 bool energy_stalled(const std::vector<double>& energy, const SolverOptions& options);
 
+/// The displacement test of SolverOptions on a stage's largest seed steps
+/// (one per iteration): each of the last `window` is below step_tolerance. A
+/// single short step, such as a line search's after a small decrease, does
+/// not end a stage whose seeds are still on their way.
+bool seeds_at_rest(const std::vector<double>& displacement, const SolverOptions& options, double step_tolerance);
+
 /// Minimises objective over x (updated in place); no point leaves `bounds`
 /// (the region's bounding box), nor its ball when `balls` is given; p labels
 /// the records; a record returning false stops the stage. step_tolerance is absolute.

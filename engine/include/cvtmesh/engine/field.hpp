@@ -29,6 +29,12 @@ struct FieldSample {
   Mat3 M = Mat3::Identity();  ///< anisotropy matrix of eq. (5)
 };
 
+/// The density and its gradient at a point.
+struct DensityJet {
+  double rho = 1;
+  Vec3 gradient = Vec3::Zero();
+};
+
 /// The field and its first derivatives in y at a point (the gradient of the
 /// discrete energy moves the cubature points, see energy.hpp).
 struct FieldJet {
@@ -49,12 +55,18 @@ class Field {
     std::array<Mat3, 3> dP;
   };
   using FrameWithDerivatives = std::function<FrameJet(const Vec3&)>;
+  /// rho and its gradient in one call, for densities whose value and
+  /// derivatives share their costly parts (a sine and its cosine).
+  using DensityWithGradient = std::function<DensityJet(const Vec3&)>;
 
   /// eq. (10) from a density, a frame (rows: orthonormal axes) and magnitudes.
   Field(std::string name, Scalar rho, Frame frame, Magnitudes mu);
   /// eq. (10) with constant magnitudes mu and analytic derivatives: rho's
   /// gradient and the frame's, so that jet() takes no differences.
   static Field framed(std::string name, Scalar rho, Gradient grad_rho, FrameWithDerivatives frame, const Vec3& mu);
+  /// The same with rho's value and gradient from one call (`rho` alone serves samples without derivatives).
+  static Field framed(std::string name, Scalar rho, DensityWithGradient density, FrameWithDerivatives frame,
+                      const Vec3& mu);
   /// A user matrix field M(y, p) directly, with the density used for sampling and Lloyd.
   Field(std::string name, Scalar rho, Matrix M);
   /// rho = 1 and a constant M everywhere.
@@ -62,6 +74,8 @@ class Field {
   /// eq. (10) with the identity frame and equal magnitudes: M = rho^(1/p) I.
   /// grad_rho, if given, is rho's gradient; otherwise it is taken by central differences.
   static Field isotropic(std::string name, Scalar rho, Gradient grad_rho = {});
+  /// The same with rho's value and gradient from one call.
+  static Field isotropic(std::string name, Scalar rho, DensityWithGradient density);
 
   /// Throws InputError naming y if the density is not positive and finite
   /// there or M is not finite: every point the solver samples is checked.
@@ -73,8 +87,13 @@ class Field {
   FieldJet jet(const Vec3& y, int p) const;
   /// Whether M depends on y at all (a uniform field is never sampled by the energy).
   bool varies() const { return !uniform_; }
+  /// Whether M = rho^(1/p) I (built by isotropic()).
+  bool isotropic() const { return isotropic_; }
   /// rho(y), checked as sample's.
   double density(const Vec3& y) const;
+  /// rho(y) and its gradient, checked (the gradient by central differences
+  /// with jet's step where the field was given none).
+  DensityJet density_jet(const Vec3& y) const;
   const std::string& name() const { return name_; }
   /// eq. (10)'s normalisation for fields given by a frame and magnitudes
   /// (uniform and matrix fields are used as given).
@@ -91,7 +110,7 @@ class Field {
   Frame frame_;
   Magnitudes mu_;
   Matrix matrix_;
-  Gradient grad_rho_;
+  DensityWithGradient density_jet_;
   FrameWithDerivatives frame_jet_;
   Vec3 constant_mu_ = Vec3::Ones();
   bool uniform_ = false;
@@ -100,6 +119,7 @@ class Field {
   double length_scale_ = 1;
   Normalisation normalisation_ = Normalisation::MaxMagnitude;
   FieldSample evaluate(const Vec3& y, int p) const;
+  double difference_step(const Vec3& y) const;
   [[noreturn]] void reject(const Vec3& y, const std::string& what) const;
   void check(const FieldSample& s, const Vec3& y) const;
 };

@@ -52,7 +52,8 @@ struct SolverOptions {
   ///   length (a quarter), so that the bursts in which anisotropic energies
   ///   fall (BD) do not end it on the plateau before one;
   /// - gradient: |grad E| <= gradient_tolerance * |grad E| at the stage's start;
-  /// - displacement: the largest seed step is below tolerance * (volume / N)^(1/3).
+  /// - displacement: the largest seed step stayed below tolerance * (volume / N)^(1/3)
+  ///   over the last `window` iterations.
   /// Lloyd and the stages below the target p are warm starts of the last stage:
   /// they use warm_start_tolerance in the energy test instead.
   double energy_tolerance = 1e-5;
