@@ -33,6 +33,12 @@ int main(int argc, char** argv) {
   ovt->add_option("--repeats", args.repeats, "timed repetitions of the Lloyd iteration, the median is reported")
       ->capture_default_str();
   ovt->add_option("--out-dir", args.out_dir, "where the JSON and the pictures go (default: .)");
+  CLI::App* scaling = app.add_subcommand(
+      "scaling", "the hierarchical method's time and memory from 10,000 to 1,000,000 seeds, fitted as N^k");
+  scaling->add_option("--sizes", args.sizes, "seed counts")->capture_default_str();
+  scaling->add_option("--threads", args.threads, "threads (default 2)");
+  scaling->add_option("--out-dir", args.out_dir, "where the JSON, the reports and scaling.png go (default: .)");
+  scaling->add_flag("--keep-meshes", args.keep_meshes, "keep each size's VTU (by default each is deleted once measured)");
   for (CLI::App* sub : {table3, table4, quick}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the table's)");
     sub->add_option("--threads", args.threads, "threads (default 2)");
@@ -64,6 +70,7 @@ int main(int argc, char** argv) {
                                : *table4 ? cvtmesh::bench::tables("table4", args)
                                : *quick  ? cvtmesh::bench::tables("quick", args)
                                : *ovt    ? cvtmesh::bench::ovt(args)
+                               : *scaling ? cvtmesh::bench::scaling(args)
                                          : cvtmesh::bench::depths(args);
     std::cout << out.dump(2) << std::endl;
   } catch (const std::exception& e) {

@@ -13,27 +13,18 @@
 // the methods that optimise in the VOI (the Levy-Liu history scaled by the
 // ratio of its final continuous to its own energy), its whole time for the
 // hierarchical one if its result is within the bound, none otherwise.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "bench.hpp"
 #include "cases.hpp"
-
-extern char** environ;
+#include "process.hpp"
 
 namespace cvtmesh::bench {
 
@@ -57,46 +48,6 @@ struct Suite {
   std::vector<std::pair<std::string, std::string>> ratios;  // T_a / T_b
   nlohmann::json paper;    // the paper's ratios, by case then "a/b"
 };
-
-struct Process {
-  double wall = 0, cpu = 0, peak_rss_mib = 0;
-  std::string out;
-};
-
-// Runs argv[0] with argv, stdout to a file, stderr discarded; throws unless it exits 0.
-Process spawn(const std::vector<std::string>& argv, const fs::path& stdout_file) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  const auto t0 = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  const int err = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) throw std::runtime_error("cannot start " + argv[0]);
-  int status = 0;
-  struct rusage usage {};
-  if (wait4(pid, &status, 0, &usage) != pid) throw std::runtime_error("lost the process of " + argv[0]);
-  Process p;
-  p.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  p.cpu = usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec + usage.ru_stime.tv_sec + 1e-6 * usage.ru_stime.tv_usec;
-  p.peak_rss_mib = usage.ru_maxrss / 1024.0;
-  std::ifstream in(stdout_file);
-  std::stringstream s;
-  s << in.rdbuf();
-  p.out = s.str();
-  std::string command;
-  for (const std::string& a : argv) command += (command.empty() ? "" : " ") + a;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("`" + command + "` failed (exit " + std::to_string(WEXITSTATUS(status)) + ")");
-  return p;
-}
-
-// The cvtmesh program beside this one.
-std::string cvtmesh_program() { return (fs::canonical("/proc/self/exe").parent_path() / "cvtmesh").string(); }
 
 nlohmann::json stats(const nlohmann::json& s) { return {{"mean", s["mean"]}, {"std", s["std"]}, {"max", s["max"]}}; }
 

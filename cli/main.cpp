@@ -82,7 +82,7 @@ struct RunArgs {
   bool quality = true;
   bool write_invalid = false;
   double time_limit = 0;
-  int depth = 8, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
+  int depth = 0, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
   double min_volume = 0.1;
   bool no_reopt = false;
@@ -355,7 +355,7 @@ int main(int argc, char** argv) {
                       "every region, N1,N2,... in ascending order of region id, or ID:N,ID:N,...");
   run_cmd->add_option("--p", ra.p, "the power p of the Lp energy, even >= 2")->capture_default_str();
   run_cmd->add_option("--method", ra.method, "exact | hierarchical | levy-liu (the exact method on the baseline energy of Levy and Liu, M constant per VOI tetrahedron)")->capture_default_str();
-  run_cmd->add_option("--depth", ra.depth, "hierarchical: kd-tree levels at most, as the paper counts them: 1 is a single leaf (the exact method on the bounding box, clipped once), d allows up to 2^(d-1) leaves")->capture_default_str();
+  run_cmd->add_option("--depth", ra.depth, "hierarchical: kd-tree levels at most, as the paper counts them: 1 is a single leaf (the exact method on the bounding box, clipped once), d allows up to 2^(d-1) leaves, 0 sets no bound (leaves of about --leaf-seeds)")->capture_default_str();
   run_cmd->add_option("--leaf-seeds", ra.leaf_seeds, "hierarchical: about this many seeds per leaf")
       ->capture_default_str();
   run_cmd->add_option("--preprocess", ra.preprocess,

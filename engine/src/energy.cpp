@@ -156,8 +156,11 @@ void for_each_fan_tet(const ConvexCell& piece, Tet&& tet) {
 // space once per vertex: dEdv[v] = M^T dE/dz_v + (the volume's share). With M
 // uniform, moving x_i with every vertex leaves E unchanged, so the explicit
 // dE/dx_i is minus the sum of the dEdv. Adds the Hessian block of eq. (6).
-void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p, const Vec3& xi, bool gradient,
+// P > 0 fixes p at compile time (the loops over n unroll), P = 0 reads p.
+template <int P>
+void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p_given, const Vec3& xi, bool gradient,
                    bool second, CellSums& sums, std::vector<Vec3>& dEdv) {
+  const int p = P > 0 ? P : p_given;
   const Mat3& M = field.M;
   const double cp = 6.0 / ((p + 1.0) * (p + 2.0) * (p + 3.0));
   const double cp2 = 6.0 / ((p - 1.0) * p * (p + 1.0));
@@ -220,6 +223,18 @@ void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p, con
   for (int v = 0; v < nv; ++v) {
     dEdv[v].noalias() += M.transpose() * dz[v];
     out.gradient -= dEdv[v];
+  }
+}
+
+// The cases' powers with their loops unrolled, any other p as given.
+void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p, const Vec3& xi, bool gradient,
+                   bool second, CellSums& sums, std::vector<Vec3>& dEdv) {
+  switch (p) {
+    case 2: return uniform_piece<2>(piece, field, p, xi, gradient, second, sums, dEdv);
+    case 4: return uniform_piece<4>(piece, field, p, xi, gradient, second, sums, dEdv);
+    case 6: return uniform_piece<6>(piece, field, p, xi, gradient, second, sums, dEdv);
+    case 8: return uniform_piece<8>(piece, field, p, xi, gradient, second, sums, dEdv);
+    default: return uniform_piece<0>(piece, field, p, xi, gradient, second, sums, dEdv);
   }
 }
 

@@ -18,7 +18,8 @@ std::vector<int> KdTree::leaves() const {
 }
 
 void SplitOptions::validate() const {
-  if (max_depth < 1 || max_depth > 21) throw InputError("depth must be in 1..21 (got " + std::to_string(max_depth) + ")");
+  if (max_depth < 0 || max_depth > 21)
+    throw InputError("depth must be in 1..21, or 0 for no bound (got " + std::to_string(max_depth) + ")");
   if (leaf_seeds < 1) throw InputError("leaf seeds must be at least 1");
   if (vegas_calls < 100) throw InputError("VEGAS calls must be at least 100");
   if (p < 2) throw InputError("the power p must be at least 2");
@@ -79,7 +80,8 @@ KdTree split(const Box& box, const Field& field, int total_seeds, const SplitOpt
     std::vector<std::size_t> open;
     for (std::size_t n = begin; n < end; ++n) {
       const KdNode& nd = tree.node[n];
-      if (nd.depth + 1 < options.max_depth && nd.seeds > 1.5 * options.leaf_seeds && nd.seeds >= 2) open.push_back(n);
+      const bool deeper = options.max_depth == 0 || nd.depth + 1 < options.max_depth;
+      if (deeper && nd.seeds > 1.5 * options.leaf_seeds && nd.seeds >= 2) open.push_back(n);
     }
     std::vector<Cut> cut(3 * open.size());
     auto search = [&](std::size_t k) {

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
@@ -90,7 +91,9 @@ TEST_CASE("cuts keep the leaves cube-like and stop at the leaf size") {
 
 TEST_CASE("invalid split options are rejected") {
   SplitOptions opt;
-  opt.max_depth = 0;
+  opt.max_depth = -1;
+  CHECK_THROWS(opt.validate());
+  opt.max_depth = 22;
   CHECK_THROWS(opt.validate());
   opt.max_depth = 3;
   opt.leaf_seeds = 0;
@@ -118,4 +121,26 @@ TEST_CASE("depth counts the tree's levels as the paper does: 1 is a single leaf,
     CHECK(tree.leaves().size() == std::size_t(1) << (depth - 1));
     for (const KdNode& nd : tree.node) CHECK(nd.depth < depth);
   }
+}
+
+TEST_CASE("with no depth bound, nodes split until every leaf holds at most 1.5 times the leaf seeds") {
+  const Field f = exponential_field();
+  SplitOptions opt;  // max_depth 0, the default
+  opt.leaf_seeds = 25;
+  opt.p = 4;
+  const KdTree tree = split(Box{}, f, 6000, opt);
+  int leaves = 0, seeds = 0, deepest = 0;
+  for (const KdNode& nd : tree.node) {
+    deepest = std::max(deepest, nd.depth);
+    if (!nd.leaf()) {
+      CHECK(nd.seeds > 1.5 * opt.leaf_seeds);
+      continue;
+    }
+    ++leaves;
+    seeds += nd.seeds;
+    CHECK(nd.seeds <= 1.5 * opt.leaf_seeds);
+  }
+  CHECK(seeds == 6000);
+  CHECK(leaves >= 6000 / 38);  // 6000 / (1.5 * 25) = 160 leaves at the least
+  CHECK(deepest >= 8);         // deeper than the former default bound of 8 levels
 }

@@ -82,7 +82,7 @@ struct OvtOptions {
 
 /// The hierarchical method's own settings (IV-D).
 struct HierarchicalOptions {
-  int depth = 8;                  ///< kd-tree levels at most: 1 is one leaf, d up to 2^(d-1) leaves
+  int depth = 0;                  ///< kd-tree levels at most: 1 is one leaf, d up to 2^(d-1) leaves, 0 no bound
   int leaf_seeds = 1000;          ///< about this many seeds per leaf
   Preprocess preprocess = Preprocess::Seeds;
   double min_volume = 0.1;        ///< drop seeds whose clipped cell keeps less than this of its box cell

@@ -43,8 +43,10 @@ struct KdTree {
 struct SplitOptions {
   /// --depth: levels of the tree at most, the root being level 1, as the
   /// paper counts (its H1 "differs from exact only in clipping once": one
-  /// leaf); depth d allows up to 2^(d-1) leaves.
-  int max_depth = 8;
+  /// leaf); depth d allows up to 2^(d-1) leaves. 0 sets no bound: nodes split
+  /// until they hold about leaf_seeds, the subdivision the paper found the
+  /// most efficient (section VI; it bounded the depth only to compare depths).
+  int max_depth = 0;
   int leaf_seeds = 1000;    ///< split while a node holds more than 1.5x this
   int vegas_calls = 2000;   ///< samples per VEGAS iteration
   double relative_tolerance = 1e-3;  ///< golden section stops at this fraction of the side
