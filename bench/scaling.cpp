@@ -53,13 +53,14 @@ nlohmann::json scaling(const Args& args) {
   std::sort(sizes.begin(), sizes.end());
   sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
   if (sizes.size() < 2) throw std::invalid_argument("scaling needs at least two different sizes");
+  if (sizes.front() < 1) throw std::invalid_argument("sizes must be positive");
   const int threads = args.threads > 0 ? args.threads : 2;
   nlohmann::json out = {{"benchmark", "scaling"},
                         {"case", "box, constant field, p = 4, hierarchical method at its defaults"},
                         {"threads", threads}};
+  const fs::path json = dir / "scaling.json";
   std::vector<double> n, wall, rss;
   for (int seeds : sizes) {
-    if (seeds < 1) throw std::invalid_argument("sizes must be positive");
     const std::string stem = "scaling_" + std::to_string(seeds);
     const fs::path mesh = dir / (stem + ".vtu"), report = dir / (stem + ".json");
     const Process p = spawn({cvtmesh_program(), "run", "--domain", "box", "--field", "constant", "--p", "4",
@@ -89,10 +90,10 @@ nlohmann::json scaling(const Args& args) {
     n.push_back(seeds);
     wall.push_back(p.wall);
     rss.push_back(p.peak_rss_mib);
+    if (n.size() >= 2)
+      out["fit"] = {{"wall_seconds", fit_json(n, wall, 1e7)}, {"peak_rss_mib", fit_json(n, rss, 1e7)}};
+    std::ofstream(json) << out.dump(2) << "\n";  // after each size: a suite stopped early keeps what it measured
   }
-  out["fit"] = {{"wall_seconds", fit_json(n, wall, 1e7)}, {"peak_rss_mib", fit_json(n, rss, 1e7)}};
-  const fs::path json = dir / "scaling.json";
-  std::ofstream(json) << out.dump(2) << "\n";
   const std::string command = "/usr/bin/python3 " + std::string(CVTMESH_BENCH_SCRIPTS) + "/scaling_plot.py " +
                               json.string() + " " + (dir / "scaling.png").string();
   out["pictures_command"] = command;
