@@ -82,7 +82,8 @@ struct RunArgs {
   bool quality = true;
   bool write_invalid = false;
   double time_limit = 0;
-  int depth = 0, leaf_seeds = 1000, merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
+  int depth = HierarchicalOptions{}.depth, leaf_seeds = HierarchicalOptions{}.leaf_seeds,
+      merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
   double min_volume = 0.1;
   bool no_reopt = false;
