@@ -3,6 +3,7 @@
 // regular.cpp, the only translation units that include CGAL's triangulations.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <iterator>
 #include <vector>
 
@@ -72,13 +73,27 @@ Neighbours neighbours_of(const Tr& dt, int n) {
   return nb;
 }
 
-/// The finite tetrahedra of dt, as point indices.
+/// The finite tetrahedra of dt, as point indices, in an order that does not
+/// depend on the order of insertion (parallel insertion leaves cells and their
+/// corners in an order that varies from run to run): each tetrahedron's
+/// corners ascending, the last two swapped where that sort is an odd
+/// permutation (so that the orientation is kept), and the tetrahedra sorted.
+/// Whatever is computed from the corners then rounds alike in every run.
 template <class Tr>
 std::vector<std::array<int, 4>> tetrahedra_of(const Tr& dt) {
   std::vector<std::array<int, 4>> tets;
   if (dt.dimension() < 3) return tets;
+  tets.reserve(dt.number_of_finite_cells());
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
     tets.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+  parallel_for(tets.size(), [&](std::size_t t) {
+    std::array<int, 4>& v = tets[t];
+    bool odd = false;  // insertion sort, counting the swaps
+    for (int a = 1; a < 4; ++a)
+      for (int b = a; b > 0 && v[b - 1] > v[b]; --b) std::swap(v[b - 1], v[b]), odd = !odd;
+    if (odd) std::swap(v[2], v[3]);
+  }, 4096);
+  std::sort(tets.begin(), tets.end());
   return tets;
 }
 

@@ -5,6 +5,7 @@
 
 #include "cvtmesh/cvtmesh.hpp"
 #include "cvtmesh/engine/builtin_domains.hpp"
+#include "cvtmesh/engine/delaunay.hpp"
 #include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/levy_liu.hpp"
@@ -73,6 +74,33 @@ TEST_CASE("junction seeds are those whose cells touch the cutting plane") {
   for (int i : j.ring1) CHECK(all.insert(i).second);
   for (int i : j.ring2) CHECK(all.insert(i).second);
   for (double r : j.ball_radius) CHECK(r >= 0);
+}
+
+TEST_CASE("the junction and its balls do not depend on the thread count where the triangulation is built in parallel") {
+  // 25,000 seeds: CGAL inserts them concurrently on two threads, which leaves
+  // the tetrahedra and their corners in an order that varies from run to run;
+  // the balls' radii come from circumspheres of those tetrahedra.
+  const Box box;
+  const auto seeds = random_seeds(25000, 13);
+  Junction one;
+  {
+    ThreadLimit limit(1);
+    one = find_junction(box, seeds, 0, 0.5);
+  }
+  REQUIRE(!one.moving.empty());
+  ThreadLimit limit(2);
+  for (int run = 0; run < 3; ++run) {
+    const Junction two = find_junction(box, seeds, 0, 0.5);
+    CHECK(two.moving == one.moving);
+    CHECK(two.ring1 == one.ring1);
+    CHECK(two.ring2 == one.ring2);
+    CHECK(two.ball_radius == one.ball_radius);
+  }
+  const Triangulation t1 = [&] {
+    ThreadLimit single(1);
+    return delaunay_triangulation(seeds);
+  }();
+  CHECK(delaunay_triangulation(seeds).tetrahedra == t1.tetrahedra);
 }
 
 TEST_CASE("the gradient of the restricted energy (eq. 9) matches central differences, linear and periodic fields") {
