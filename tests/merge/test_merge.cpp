@@ -89,6 +89,7 @@ TEST_CASE("the junction and its balls do not depend on the thread count where th
   }
   REQUIRE(!one.moving.empty());
   ThreadLimit limit(2);
+  const ThreadCensus census;
   for (int run = 0; run < 3; ++run) {
     const Junction two = find_junction(box, seeds, 0, 0.5);
     CHECK(two.moving == one.moving);
@@ -101,6 +102,8 @@ TEST_CASE("the junction and its balls do not depend on the thread count where th
     return delaunay_triangulation(seeds);
   }();
   CHECK(delaunay_triangulation(seeds).tetrahedra == t1.tetrahedra);
+  INFO("threads that ran the 2-thread junctions: " << census.threads() << " (the test needs two cores)");
+  CHECK(census.threads() >= 2);
 }
 
 TEST_CASE("the gradient of the restricted energy (eq. 9) matches central differences, linear and periodic fields") {
