@@ -14,6 +14,7 @@ struct Args {
   int threads = 0;  ///< 0: the benchmark's default
   int repeats = 5;
   std::string case_name;           ///< depths: a --case preset (default BD)
+  std::string field = "constant";  ///< core: the built-in field on cube20
   std::vector<int> depths = {1, 4, 8};
   bool thread_scaling = true;
   bool run = true;  ///< core, iso: also time the default run

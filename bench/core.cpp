@@ -1,5 +1,6 @@
 // cvtmesh-bench core: where the exact method's time goes on test5-constant
-// (cube20, constant anisotropy), N = 10,000 seeds, p = 4, 2 threads.
+// (cube20, constant anisotropy), N = 10,000 seeds, p = 4, 2 threads; with
+// --field, another built-in field on the same cube (periodic: BD's, by cubature).
 #include "bench.hpp"
 #include "timings.hpp"
 
@@ -18,7 +19,7 @@ nlohmann::json core(const Args& args) {
   const int threads = args.threads > 0 ? args.threads : 2;
   const ThreadLimit limit(threads);
   const Domain cube = make_cube_grid(20);
-  const Field field = make_field("constant", cube);
+  const Field field = make_field(args.field, cube);
   const Region region = Region::voi(cube);
 
   // A realistic configuration: the seeds after Lloyd, as the descent sees them.
@@ -30,7 +31,7 @@ nlohmann::json core(const Args& args) {
 
   nlohmann::json out = evaluation_times(region, field, p, seeds, args.repeats);
   out.update(nlohmann::json{
-      {"benchmark", "core"}, {"case", "test5-constant"}, {"seeds", n}, {"p", p}, {"threads", threads},
+      {"benchmark", "core"}, {"case", args.field == "constant" ? "test5-constant" : "cube20-" + args.field}, {"seeds", n}, {"p", p}, {"threads", threads},
       {"repeats", args.repeats}, {"targets", {{"eval_seconds", 0.12}}}});
   if (!args.run) return out;
   out.update(default_run(cube, field, n, p, threads, "solve"));

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   CLI::App* core = app.add_subcommand("core", "exact method on test5-constant: evaluation and solve times");
   CLI::App* iso = app.add_subcommand("iso", "exact method, isotropic p = 2 in the unit box: evaluation and default run");
+  core->add_option("--field", args.field, "the built-in field on cube20 (periodic: BD's)")->capture_default_str();
   for (CLI::App* sub : {core, iso}) sub->add_flag("!--no-run", args.run, "time evaluations only, not the default run");
   CLI::App* flat = app.add_subcommand("flatbox", "Fig. 5 / Tables I-II: one cut in a flat box, before/after/exact");
   CLI::App* depths = app.add_subcommand("depths", "exact vs hierarchical at depths 1/4/8 on a case, ratios in one run");

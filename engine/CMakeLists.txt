@@ -9,6 +9,7 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/revolution.cpp
   src/builtin_domains.cpp
   src/induced_norm.cpp
+  src/vector_math.cpp
   src/field.cpp
   src/delaunay.cpp
   src/regular.cpp
@@ -45,3 +46,11 @@ target_link_libraries(cvtmesh_engine PRIVATE CGAL::CGAL)
 # CGAL's parallel insertion (delaunay.cpp and regular.cpp only).
 set_property(SOURCE src/delaunay.cpp src/regular.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB NOMINMAX)
 target_link_libraries(cvtmesh_engine PRIVATE TBB::tbbmalloc)
+# Array sin, cos and exp through glibc's libmvec (vector_math.hpp): the loops
+# vectorise under -fopenmp-simd, and -fno-math-errno lets them.
+find_library(CVTMESH_MVEC_LIBRARY mvec)
+if(CVTMESH_MVEC_LIBRARY AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_property(SOURCE src/vector_math.cpp APPEND PROPERTY COMPILE_DEFINITIONS CVTMESH_LIBMVEC)
+  set_property(SOURCE src/vector_math.cpp APPEND PROPERTY COMPILE_OPTIONS -fopenmp-simd -fno-math-errno)
+  target_link_libraries(cvtmesh_engine PRIVATE mvec)
+endif()

@@ -33,12 +33,22 @@ struct CellSums {
 void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4], double vol,
                   bool gradient, bool second, CellSums& sums, cell_motion::TetTerms& terms) {
   CellIntegrals& out = sums.out;
-  FieldJet jet;
-  for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
+  thread_local std::vector<Vec3> points;
+  thread_local std::vector<FieldJet> jets;
+  const std::size_t n = rule.weight.size();
+  points.resize(n);
+  jets.resize(n);
+  for (std::size_t pt = 0; pt < n; ++pt) {
     const auto& l = rule.barycentric[pt];
-    const Vec3 y = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
-    if (gradient) jet = field.jet(y, p);
-    else jet.value = field.sample(y, p);
+    points[pt] = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
+  }
+  if (gradient) field.jets(points.data(), n, p, jets.data());
+  else
+    for (std::size_t pt = 0; pt < n; ++pt) jets[pt].value = field.sample(points[pt], p);
+  for (std::size_t pt = 0; pt < n; ++pt) {
+    const auto& l = rule.barycentric[pt];
+    const Vec3& y = points[pt];
+    const FieldJet& jet = jets[pt];
     const Mat3& M = jet.value.M;
     const double w = vol * rule.weight[pt];
     const Vec3 dy = y - xi;
@@ -70,10 +80,20 @@ void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3
 void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4],
                             double vol, bool gradient, bool second, CellSums& sums, cell_motion::TetTerms& terms) {
   CellIntegrals& out = sums.out;
-  for (std::size_t pt = 0; pt < rule.weight.size(); ++pt) {
+  thread_local std::vector<Vec3> points;
+  thread_local std::vector<DensityJet> density;
+  const std::size_t n = rule.weight.size();
+  points.resize(n);
+  density.resize(n);
+  for (std::size_t pt = 0; pt < n; ++pt) {
     const auto& l = rule.barycentric[pt];
-    const Vec3 y = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
-    const DensityJet d = gradient ? field.density_jet(y) : DensityJet{field.density(y), Vec3::Zero()};
+    points[pt] = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
+  }
+  field.density_jets(points.data(), n, density.data(), gradient);
+  for (std::size_t pt = 0; pt < n; ++pt) {
+    const auto& l = rule.barycentric[pt];
+    const Vec3& y = points[pt];
+    const DensityJet& d = density[pt];
     const double w = vol * rule.weight[pt];
     const Vec3 dy = y - xi;
     const Eigen::Array3d a = dy.array();
@@ -354,12 +374,9 @@ CellIntegrals integrate_piecewise_uniform(int i, const std::vector<Vec3>& seeds,
 
 LpModel::LpModel(const Field& field, int margin)
     : field_(field),
-      density_(field.varies()
-                   ? Field::isotropic("density", [&field](const Vec3& y) { return field.density(y); })
-                   : Field::uniform("density", Mat3::Identity())),
+      density_(field.varies() ? field.density_field("density") : Field::uniform("density", Mat3::Identity())),
       margin_(margin) {
   if (margin < 0 || margin > 8) throw InputError("the cubature margin must be in 0..8");
-  density_.set_length_scale(field.length_scale());
 }
 
 std::unique_ptr<CellEnergy> LpModel::make(int p, Derivatives derivatives, Moments moments) const {

@@ -3,10 +3,12 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "cvtmesh/engine/cubature.hpp"
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/induced_norm.hpp"
+#include "vector_math.hpp"
 
 namespace cvtmesh {
 
@@ -54,6 +56,13 @@ Field Field::isotropic(std::string name, Scalar rho, DensityWithGradient density
           [](const Vec3&) -> Vec3 { return Vec3::Ones(); });
   f.isotropic_ = true;
   f.density_jet_ = std::move(density);
+  return f;
+}
+
+Field Field::density_field(std::string name) const {
+  Field f = isotropic(std::move(name), rho_, density_jet_);
+  f.density_batch_ = density_batch_;
+  f.length_scale_ = length_scale_;
   return f;
 }
 
@@ -132,6 +141,19 @@ DensityJet Field::density_jet(const Vec3& y) const {
   return d;
 }
 
+void Field::density_jets(const Vec3* y, std::size_t n, DensityJet* out, bool gradient) const {
+  if (!density_batch_) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = gradient ? density_jet(y[k]) : DensityJet{density(y[k]), Vec3::Zero()};
+    return;
+  }
+  density_batch_(y, n, out);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(out[k].rho > 0) || !std::isfinite(out[k].rho))
+      reject(y[k], "density " + std::to_string(out[k].rho) + " is not positive and finite");
+    if (gradient && !out[k].gradient.allFinite()) reject(y[k], "the density's gradient is not finite");
+  }
+}
+
 FieldSample Field::evaluate(const Vec3& y, int p) const {
   FieldSample s;
   s.rho = rho_(y);
@@ -150,30 +172,43 @@ FieldSample Field::evaluate(const Vec3& y, int p) const {
   return s;
 }
 
-FieldJet Field::jet(const Vec3& y, int p) const {
+FieldJet Field::framed_jet(const Vec3& y, const DensityJet& d, int p) const {
+  // M = s D P / N, s = rho^(1/p), N = ||D P||: dM = (ds D P + s D dP) / N - M dN / N,
+  // ds = s grad(rho) / (p rho); dN = 0 for max mu, else its envelope derivative.
   FieldJet j;
-  if (frame_jet_) {
-    // M = s D P / N, s = rho^(1/p), N = ||D P||: dM = (ds D P + s D dP) / N - M dN / N,
-    // ds = s grad(rho) / (p rho); dN = 0 for max mu, else its envelope derivative.
-    const FrameJet f = frame_jet_(y);
-    const DensityJet d = density_jet(y);
-    j.value.rho = d.rho;
-    const Mat3 DP = constant_mu_.asDiagonal() * f.P;
-    double norm = constant_mu_.maxCoeff();
-    std::array<double, 3> dnorm{0, 0, 0};
-    if (normalisation_ == Normalisation::InducedNorm) {
-      const InducedNorm n = induced_norm(DP, p);
-      norm = n.value;
-      for (int m = 0; m < 3; ++m) dnorm[m] = induced_norm_derivative(DP, n, constant_mu_.asDiagonal() * f.dP[m], p);
-    }
-    const double scale = root(j.value.rho, p) / norm;
-    j.value.M = scale * DP;
-    check(j.value, y);
-    for (int m = 0; m < 3; ++m)
-      j.dM[m] = scale * constant_mu_.asDiagonal() * f.dP[m] +
-                j.value.M * (d.gradient[m] / (p * j.value.rho) - dnorm[m] / norm);
-    return j;
+  const FrameJet f = frame_jet_(y);
+  j.value.rho = d.rho;
+  const Mat3 DP = constant_mu_.asDiagonal() * f.P;
+  double norm = constant_mu_.maxCoeff();
+  std::array<double, 3> dnorm{0, 0, 0};
+  if (normalisation_ == Normalisation::InducedNorm) {
+    const InducedNorm n = induced_norm(DP, p);
+    norm = n.value;
+    for (int m = 0; m < 3; ++m) dnorm[m] = induced_norm_derivative(DP, n, constant_mu_.asDiagonal() * f.dP[m], p);
   }
+  const double scale = root(j.value.rho, p) / norm;
+  j.value.M = scale * DP;
+  check(j.value, y);
+  for (int m = 0; m < 3; ++m)
+    j.dM[m] = scale * constant_mu_.asDiagonal() * f.dP[m] +
+              j.value.M * (d.gradient[m] / (p * j.value.rho) - dnorm[m] / norm);
+  return j;
+}
+
+void Field::jets(const Vec3* y, std::size_t n, int p, FieldJet* out) const {
+  if (!frame_jet_ || !density_batch_) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = jet(y[k], p);
+    return;
+  }
+  thread_local std::vector<DensityJet> density;
+  density.resize(n);
+  density_jets(y, n, density.data(), true);
+  for (std::size_t k = 0; k < n; ++k) out[k] = framed_jet(y[k], density[k], p);
+}
+
+FieldJet Field::jet(const Vec3& y, int p) const {
+  if (frame_jet_) return framed_jet(y, density_jet(y), p);
+  FieldJet j;
   if (uniform_) {
     j.value = constant_;
     return j;
@@ -284,6 +319,30 @@ DensityJet levy_density_jet(const Vec3& y) {
   return DensityJet{e + 0.05 * s * s, -40.0 * e * y + 0.1 * s * ds};
 }
 
+// levy_density_jet at n points, their sines, cosines and exponentials
+// computed as arrays (vector_math.hpp).
+void levy_density_jets(const Vec3* u, std::size_t n, DensityJet* out) {
+  thread_local std::vector<double> buffer;
+  buffer.resize(11 * n);
+  double* theta = buffer.data();  // pi u, by point and axis
+  double* sn = theta + 3 * n;
+  double* cs = sn + 3 * n;
+  double* power = cs + 3 * n;  // -20 |u|^2
+  double* e = power + n;
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int a = 0; a < 3; ++a) theta[3 * k + a] = M_PI * u[k][a];
+    power[k] = -20.0 * u[k].squaredNorm();
+  }
+  vector_math::sin_cos(theta, sn, cs, 3 * n);
+  vector_math::exp(power, e, n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double *sk = sn + 3 * k, *ck = cs + 3 * k;
+    const double s = sk[0] * sk[1] * sk[2];
+    const Vec3 ds = M_PI * Vec3(ck[0] * sk[1] * sk[2], sk[0] * ck[1] * sk[2], sk[0] * sk[1] * ck[2]);
+    out[k] = DensityJet{e[k] + 0.05 * s * s, -40.0 * e[k] * u[k] + 0.1 * s * ds};
+  }
+}
+
 // The fixed rotation of BD: 30 degrees about (1, 2, 3)/|.|, chosen to break
 // the alignment of the density's symmetries with the kd-tree cuts.
 Mat3 bd_rotation() {
@@ -320,10 +379,13 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
                          },
                          [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); }, Vec3::Ones());
   }
-  if (spec == "levy")
+  if (spec == "levy") {
     // Test 1: density on [-1,1]^3 with facets oriented towards the origin.
-    return Field::framed("levy", levy_density, levy_density_jet,
-                         [unit](const Vec3& y) { return radial_frame_jet(y, unit); }, Vec3::Ones());
+    Field f = Field::framed("levy", levy_density, levy_density_jet,
+                            [unit](const Vec3& y) { return radial_frame_jet(y, unit); }, Vec3::Ones());
+    f.set_density_batch(levy_density_jets);
+    return f;
+  }
   if (spec == "periodic" || spec == "periodic-radial") {
     // BD / Test 5: the Test 1 density, rescaled from the domain's box onto
     // [-1,1]^3 by u = R (2 (y - lo) / ext - 1) and rotated; isotropic. The
@@ -341,18 +403,27 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
       d.gradient = (R.transpose() * d.gradient).cwiseProduct(du);
       return d;
     };
+    auto rho_batch = [=](const Vec3* y, std::size_t n, DensityJet* out) {
+      thread_local std::vector<Vec3> u;
+      u.resize(n);
+      for (std::size_t k = 0; k < n; ++k) u[k] = map(y[k]);
+      levy_density_jets(u.data(), n, out);
+      for (std::size_t k = 0; k < n; ++k) out[k].gradient = (R.transpose() * out[k].gradient).cwiseProduct(du);
+    };
+    Field f = Field::isotropic("periodic", rho, rho_jet);
     if (spec == "periodic-radial") {
       const std::array<Vec3, 3> dmap = {R.col(0) * du.x(), R.col(1) * du.y(), R.col(2) * du.z()};
-      return Field::framed("periodic-radial", rho, rho_jet,
-                           [=](const Vec3& y) {
-                             Field::FrameJet f = radial_frame_jet(map(y), dmap);
-                             f.P *= R;
-                             for (Mat3& d : f.dP) d *= R;
-                             return f;
-                           },
-                           Vec3::Ones());
+      f = Field::framed("periodic-radial", rho, rho_jet,
+                        [=](const Vec3& y) {
+                          Field::FrameJet frame = radial_frame_jet(map(y), dmap);
+                          frame.P *= R;
+                          for (Mat3& d : frame.dP) d *= R;
+                          return frame;
+                        },
+                        Vec3::Ones());
     }
-    return Field::isotropic("periodic", rho, rho_jet);
+    f.set_density_batch(rho_batch);
+    return f;
   }
   if (spec == "cylinder") {
     // Test 2: axis z; d = distance to it. mu_1 = 1 along the axis,

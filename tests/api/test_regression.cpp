@@ -244,6 +244,6 @@ TEST_CASE("regression: a small BD (rotated periodic density in the box) by each 
   // by sampling is 1.0050, 0.9934, 0.9984 and 0.9947 (an earlier build's
   // were 1.0115, 0.9845, 0.9956 and 0.9860): one pair's ratio can be noise at
   // the 1% bound, so the energies are averaged over two samplings.
-  check_methods("box", "periodic", 1000, {2.0329062377826649e-08, 2.0985110485733281e-08, 2.0430854875710197e-08}, 1.01,
+  check_methods("box", "periodic", 1000, {2.0428591492204674e-08, 2.0985110485733281e-08, 2.0507314497192998e-08}, 1.01,
                 {2});
 }

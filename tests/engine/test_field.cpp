@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "cvtmesh/engine/builtin_domains.hpp"
 #include "cvtmesh/engine/error.hpp"
@@ -152,6 +154,51 @@ TEST_CASE("a density's gradient, given, combined with its value or differenced, 
   const auto frame = [](const Vec3&) { return Field::FrameJet{Mat3::Identity(), {Mat3::Zero(), Mat3::Zero(), Mat3::Zero()}}; };
   CHECK_THROWS_WITH(Field::framed("bare", rho, Field::DensityWithGradient{}, frame, Vec3::Ones()),
                     Catch::Contains("field 'bare'") && Catch::Contains("density's gradient"));
+}
+
+TEST_CASE("a density evaluated in batches equals the one evaluated point by point") {
+  // BD's density through vector sines, cosines and exponentials: at points of
+  // the box, just outside it and far away (large phases to reduce).
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> near(-0.2, 1.2), far(-300, 300);
+  const Domain cube = make_cube_grid(2);
+  const Field periodic = make_field("periodic", cube);
+  std::vector<Vec3> y;
+  for (int k = 0; k < 200; ++k) y.emplace_back(near(rng), near(rng), near(rng));
+  for (int k = 0; k < 37; ++k) y.emplace_back(far(rng), far(rng), far(rng));
+  std::vector<DensityJet> batch(y.size());
+  periodic.density_jets(y.data(), y.size(), batch.data(), true);
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    const DensityJet one = periodic.density_jet(y[k]);
+    CHECK(batch[k].rho == Approx(one.rho).epsilon(1e-13));
+    CHECK((batch[k].gradient - one.gradient).norm() <= 1e-13 * (1 + one.gradient.norm()));
+  }
+  // The fields whose density is Test 1's, framed: their jets in a batch equal those point by point.
+  for (const char* spec : {"levy", "periodic-radial"}) {
+    const Field framed = make_field(spec, cube);
+    std::vector<FieldJet> jets(y.size());
+    framed.jets(y.data(), y.size(), 4, jets.data());
+    for (std::size_t k = 0; k < y.size(); ++k) {
+      const FieldJet one = framed.jet(y[k], 4);
+      CHECK((jets[k].value.M - one.value.M).norm() <= 1e-13 * one.value.M.norm());
+      for (int m = 0; m < 3; ++m) CHECK((jets[k].dM[m] - one.dM[m]).norm() <= 1e-12 * (1 + one.dM[m].norm()));
+    }
+  }
+  // Lloyd's density field keeps the batch; a density without one is evaluated point by point.
+  const Field lloyd = periodic.density_field("density");
+  std::vector<DensityJet> again(y.size());
+  lloyd.density_jets(y.data(), y.size(), again.data(), true);
+  for (std::size_t k = 0; k < y.size(); ++k) CHECK(again[k].rho == batch[k].rho);
+  const Field plain = Field::isotropic("plain", [](const Vec3& p) { return 1 + p.squaredNorm(); });
+  plain.density_jets(y.data(), 3, again.data(), false);
+  CHECK(again[1].rho == 1 + y[1].squaredNorm());
+  // The batch's values are checked as the single ones are.
+  Field negative = Field::isotropic("negative", [](const Vec3&) { return -1.0; },
+                                    [](const Vec3&) { return DensityJet{-1.0, Vec3::Zero()}; });
+  negative.set_density_batch(
+      [](const Vec3*, std::size_t n, DensityJet* out) { std::fill(out, out + n, DensityJet{-1.0, Vec3::Zero()}); });
+  CHECK_THROWS_WITH(negative.density_jets(y.data(), 4, again.data(), true),
+                    Catch::Contains("field 'negative'") && Catch::Contains("not positive"));
 }
 
 TEST_CASE("normalisations are named max and pnorm") {

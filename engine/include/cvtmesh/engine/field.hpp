@@ -11,6 +11,7 @@
 // directions attain it. Any scalar normalisation only rescales the density.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -58,6 +59,10 @@ class Field {
   /// rho and its gradient in one call, for densities whose value and
   /// derivatives share their costly parts (a sine and its cosine).
   using DensityWithGradient = std::function<DensityJet(const Vec3&)>;
+  /// rho and its gradient at n points at once (out[k] at y[k]), for densities
+  /// whose evaluation vectorises across points (sines of a whole tetrahedron's
+  /// cubature points in one call).
+  using DensityBatch = std::function<void(const Vec3* y, std::size_t n, DensityJet* out)>;
 
   /// eq. (10) from a density, a frame (rows: orthonormal axes) and magnitudes.
   Field(std::string name, Scalar rho, Frame frame, Magnitudes mu);
@@ -76,6 +81,13 @@ class Field {
   static Field isotropic(std::string name, Scalar rho, Gradient grad_rho = {});
   /// The same with rho's value and gradient from one call.
   static Field isotropic(std::string name, Scalar rho, DensityWithGradient density);
+  /// rho and its gradient at many points by one call of `batch` (it must
+  /// agree with the density's value and gradient): the cubature's points of
+  /// a tetrahedron go through it, where the density is needed with its gradient.
+  void set_density_batch(DensityBatch batch) { density_batch_ = std::move(batch); }
+  /// The isotropic field of this one's density, M = rho^(1/p) I (what Lloyd
+  /// minimises), with the same density evaluators and length scale.
+  Field density_field(std::string name) const;
 
   /// Throws InputError naming y if the density is not positive and finite
   /// there or M is not finite: every point the solver samples is checked.
@@ -85,6 +97,8 @@ class Field {
   /// the length scale (truncation and rounding both below 1e-8 relative for a
   /// field smooth on that scale; wrong within a step of a kink of M).
   FieldJet jet(const Vec3& y, int p) const;
+  /// jet at n points (out[k] at y[k]): the density by one batch call where it has one.
+  void jets(const Vec3* y, std::size_t n, int p, FieldJet* out) const;
   /// Whether M depends on y at all (a uniform field is never sampled by the energy).
   bool varies() const { return !uniform_; }
   /// Whether M = rho^(1/p) I (built by isotropic()).
@@ -94,6 +108,9 @@ class Field {
   /// rho(y) and its gradient, checked (the gradient by central differences
   /// with jet's step where the field was given none).
   DensityJet density_jet(const Vec3& y) const;
+  /// rho at n points, and its gradient where `gradient` (else out[k].gradient
+  /// is unspecified), checked as density_jet: one batch call where the field has one.
+  void density_jets(const Vec3* y, std::size_t n, DensityJet* out, bool gradient) const;
   const std::string& name() const { return name_; }
   /// eq. (10)'s normalisation for fields given by a frame and magnitudes
   /// (uniform and matrix fields are used as given).
@@ -111,6 +128,7 @@ class Field {
   Magnitudes mu_;
   Matrix matrix_;
   DensityWithGradient density_jet_;
+  DensityBatch density_batch_;
   FrameWithDerivatives frame_jet_;
   Vec3 constant_mu_ = Vec3::Ones();
   bool uniform_ = false;
@@ -119,6 +137,7 @@ class Field {
   double length_scale_ = 1;
   Normalisation normalisation_ = Normalisation::MaxMagnitude;
   FieldSample evaluate(const Vec3& y, int p) const;
+  FieldJet framed_jet(const Vec3& y, const DensityJet& d, int p) const;
   double difference_step(const Vec3& y) const;
   [[noreturn]] void reject(const Vec3& y, const std::string& what) const;
   void check(const FieldSample& s, const Vec3& y) const;
