@@ -29,19 +29,25 @@ struct CellSums {
   Mat3 second_moment = Mat3::Zero();  // int (y - x_i)(y - x_i)^T
 };
 
+// The rule's points in tetrahedron t, all at once for the field's batches; returns their count.
+std::size_t cubature_points(const SimplexRule& rule, const Vec3 t[4], std::vector<Vec3>& points) {
+  const std::size_t n = rule.weight.size();
+  points.resize(n);
+  for (std::size_t pt = 0; pt < n; ++pt) {
+    const auto& l = rule.barycentric[pt];
+    points[pt] = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
+  }
+  return n;
+}
+
 // A varying field: the rule's points, with the field's derivative for df/dy.
 void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4], double vol,
                   bool gradient, bool second, CellSums& sums, cell_motion::TetTerms& terms) {
   CellIntegrals& out = sums.out;
   thread_local std::vector<Vec3> points;
   thread_local std::vector<FieldJet> jets;
-  const std::size_t n = rule.weight.size();
-  points.resize(n);
+  const std::size_t n = cubature_points(rule, t, points);
   jets.resize(n);
-  for (std::size_t pt = 0; pt < n; ++pt) {
-    const auto& l = rule.barycentric[pt];
-    points[pt] = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
-  }
   if (gradient) field.jets(points.data(), n, p, jets.data());
   else
     for (std::size_t pt = 0; pt < n; ++pt) jets[pt].value = field.sample(points[pt], p);
@@ -82,13 +88,8 @@ void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, 
   CellIntegrals& out = sums.out;
   thread_local std::vector<Vec3> points;
   thread_local std::vector<DensityJet> density;
-  const std::size_t n = rule.weight.size();
-  points.resize(n);
+  const std::size_t n = cubature_points(rule, t, points);
   density.resize(n);
-  for (std::size_t pt = 0; pt < n; ++pt) {
-    const auto& l = rule.barycentric[pt];
-    points[pt] = l[0] * t[0] + l[1] * t[1] + l[2] * t[2] + l[3] * t[3];
-  }
   field.density_jets(points.data(), n, density.data(), gradient);
   for (std::size_t pt = 0; pt < n; ++pt) {
     const auto& l = rule.barycentric[pt];
