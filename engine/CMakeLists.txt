@@ -11,6 +11,7 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/induced_norm.cpp
   src/vector_math.cpp
   src/field.cpp
+  src/builtin_fields.cpp
   src/delaunay.cpp
   src/regular.cpp
   src/rvd.cpp
