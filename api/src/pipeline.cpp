@@ -54,8 +54,11 @@ using WithFalloff = std::function<std::unique_ptr<EnergyModel>(const Field& fall
 std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, const EnergyModel& model,
                                      const WithFalloff& with_falloff, const Options& options, Report& report) {
   const Box box = domain.bounding_box();
+  // A VOI that fills its box has no outside to fill: its N seeds are the mesh,
+  // none is dropped and the boundary needs no polish.
+  const bool fills_box = domain.volume() >= box.volume() * (1 - 1e-9);
   int total = options.seeds;
-  if (options.hierarchical.preprocess == Preprocess::Seeds) {  // IV-D3 (b): fill the box outside the VOI too
+  if (options.hierarchical.preprocess == Preprocess::Seeds && !fills_box) {  // IV-D3 (b): fill the box outside the VOI too
     // With the optimal seed density as the weight (see kdtree.hpp), so that the
     // box outside the VOI is filled as densely as the optimum would fill it.
     const int p = options.solver.p;
@@ -98,7 +101,7 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   const double post = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Where the clip cut cells or dropped seeds, the boundary cells are re-optimised in the VOI.
   const auto t1 = std::chrono::steady_clock::now();
-  if (report.removed_seeds > 0 || domain.volume() < box.volume() * (1 - 1e-9)) {
+  if (report.removed_seeds > 0 || !fills_box) {
     const PolishReport polish = polish_boundary(domain, model, kept, options.solver);
     report.polish_seeds = polish.moving_seeds;
     report.polish_iterations = polish.iterations;

@@ -265,6 +265,26 @@ TEST_CASE("no seed is lost on the flat box of Fig. 5: every seed keeps its cell"
   CHECK(r.report.valid);
 }
 
+TEST_CASE("a VOI that fills its bounding box gets exactly N seeds: none dropped, no boundary polish") {
+  // BD's box at the default pre-processing (IV-D3 (b), fill the box outside
+  // the VOI): there is no outside, so no seed is added, dropped or polished.
+  const Domain box = load_domain("box");
+  Options opt;
+  opt.seeds = 600;
+  opt.solver.p = 4;
+  opt.method = Method::Hierarchical;
+  opt.hierarchical.depth = 2;
+  opt.quality_report = false;
+  REQUIRE(opt.hierarchical.preprocess == Preprocess::Seeds);
+  const Result r = mesh(box, make_field("periodic", box), opt);
+  CHECK(r.report.bounding_box_seeds == 600);
+  CHECK(r.report.removed_seeds == 0);
+  CHECK(r.report.polish_seeds == 0);
+  CHECK(r.report.cells == 600);
+  CHECK(r.report.valid);
+  CHECK(r.report.cells_volume == Approx(box.volume()).epsilon(1e-9));
+}
+
 TEST_CASE("hierarchical: leaves and merges stop by the convergence tests and are counted by status") {
   const Domain box = load_domain("box");
   const Field field = make_field("constant", box);
