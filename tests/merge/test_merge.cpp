@@ -269,12 +269,7 @@ TEST_CASE("a VOI that fills its bounding box gets exactly N seeds: none dropped,
   // BD's box at the default pre-processing (IV-D3 (b), fill the box outside
   // the VOI): there is no outside, so no seed is added, dropped or polished.
   const Domain box = load_domain("box");
-  Options opt;
-  opt.seeds = 600;
-  opt.solver.p = 4;
-  opt.method = Method::Hierarchical;
-  opt.hierarchical.depth = 2;
-  opt.quality_report = false;
+  const Options opt = hierarchical(600, 200, 2, 4);
   REQUIRE(opt.hierarchical.preprocess == Preprocess::Seeds);
   const Result r = mesh(box, make_field("periodic", box), opt);
   CHECK(r.report.bounding_box_seeds == 600);
