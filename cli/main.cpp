@@ -83,7 +83,8 @@ struct RunArgs {
   bool write_invalid = false;
   double time_limit = 0;
   int depth = HierarchicalOptions{}.depth, leaf_seeds = HierarchicalOptions{}.leaf_seeds,
-      merge_rounds = MergeOptions{}.rounds, merge_iter = MergeOptions{}.max_iterations;
+      merge_rounds = MergeOptions{}.rounds, merge_band = MergeOptions{}.band,
+      merge_iter = MergeOptions{}.max_iterations;
   std::string preprocess = "seeds";
   double min_volume = 0.1;
   bool no_reopt = false;
@@ -172,6 +173,7 @@ int run(RunArgs a, const CLI::App& cmd) {
   opt.hierarchical.min_volume = a.min_volume;
   opt.hierarchical.merge.reoptimise = !a.no_reopt;
   opt.hierarchical.merge.rounds = a.merge_rounds;
+  opt.hierarchical.merge.band = a.merge_band;
   opt.hierarchical.merge.max_iterations = a.merge_iter;
   opt.clean.sliver_face = a.sliver_face;
   opt.clean.tiny_edge = a.tiny_edge;
@@ -370,6 +372,10 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--no-reoptimise", ra.no_reopt, "hierarchical: merge by concatenation only");
   run_cmd->add_option("--merge-rounds", ra.merge_rounds,
                       "hierarchical: rounds of junction re-optimisation per merge, each with fresh constraint balls")
+      ->capture_default_str();
+  run_cmd->add_option("--merge-band", ra.merge_band,
+                      "hierarchical: rings of Delaunay neighbours added to the junction seeds of a merge; the "
+                      "constraint balls bound only the band's outer seeds (0: the cells on the cut, as in the paper)")
       ->capture_default_str();
   run_cmd->add_option("--merge-iter", ra.merge_iter, "hierarchical: descent iterations per merge round")
       ->capture_default_str();

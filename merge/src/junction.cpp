@@ -27,7 +27,7 @@ std::pair<Vec3, double> circumsphere(const Vec3& a, const Vec3& b, const Vec3& c
 
 }  // namespace
 
-Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int axis, double cut,
+Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int axis, double cut, int band,
                        const std::optional<PowerSites>& power) {
   const int n = static_cast<int>(seeds.size());
   Triangulation dt = power ? regular_triangulation(*power) : delaunay_triangulation(seeds);
@@ -59,6 +59,13 @@ Junction find_junction(const Box& parent, const std::vector<Vec3>& seeds, int ax
   std::vector<int> level(n, -1);  // 0: V-bar, 1: V1, 2: V2
   for (int i = 0; i < n; ++i)
     if (touches[i]) j.moving.push_back(i), level[i] = 0;
+  for (int ring = 0; ring < band; ++ring) {  // the band: V-bar grown by whole rings
+    const std::size_t inner = j.moving.size();
+    for (std::size_t m = 0; m < inner; ++m)
+      for (const int* k = nb.begin(j.moving[m]); k != nb.end(j.moving[m]); ++k)
+        if (level[*k] < 0) level[*k] = 0, j.moving.push_back(*k);
+  }
+  std::sort(j.moving.begin(), j.moving.end());
   for (int i : j.moving)
     for (const int* k = nb.begin(i); k != nb.end(i); ++k)
       if (level[*k] < 0) level[*k] = 1, j.ring1.push_back(*k);

@@ -15,6 +15,7 @@ void MergeOptions::validate() const {
   if (!(kappa > 0) || !std::isfinite(kappa)) throw InputError("the merge penalty stiffness must be positive");
   if (max_iterations < 0) throw InputError("merge iterations must be >= 0");
   if (rounds < 1 || rounds > 100) throw InputError("merge rounds must be in 1..100");
+  if (band < 0 || band > 20) throw InputError("the merge band must be 0..20 rings");
 }
 
 namespace {
@@ -22,7 +23,7 @@ namespace {
 // One round: the junction of the current seeds, then the constrained descent.
 bool reoptimise_round(const Box& parent, int axis, double cut, const CellEnergy& energy, std::vector<Vec3>& seeds,
                       const SolverOptions& solver, const MergeOptions& options, bool first, MergeReport& report) {
-  const Junction junction = find_junction(parent, seeds, axis, cut, energy.power_sites(seeds));
+  const Junction junction = find_junction(parent, seeds, axis, cut, options.band, energy.power_sites(seeds));
   if (first) {
     report.junction_seeds = static_cast<int>(junction.moving.size());
     report.ring_seeds = static_cast<int>(junction.ring1.size() + junction.ring2.size());

@@ -205,6 +205,7 @@ TEST_CASE("bad input exits with code 2 and one clear line") {
   check_rejected("--field nope", "unknown field");
   check_rejected("--case nope", "unknown case");
   check_rejected("--method nope", "unknown method");
+  check_rejected("--method hierarchical --merge-band -1", "merge band");
   check_rejected("--frobnicate 3", "frobnicate");
   check_rejected("--boundary-skewness -1", "boundary skewness limit");
   check_rejected("--boundary-skewness 2 --feature-angle 95", "feature angle");
@@ -230,7 +231,7 @@ TEST_CASE("--help documents every option") {
   CHECK(o.code == 0);
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
                           "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "--boundary-skewness",
-                          "--feature-angle", "--no-quality", "--write-invalid", "--energy", "--function", "--sizing", "--dual-out", "--refine-to", "--seeds-per-region", "test5-constant", "BD", "test3", "strata", "well"})
+                          "--feature-angle", "--no-quality", "--write-invalid", "--energy", "--function", "--sizing", "--dual-out", "--refine-to", "--seeds-per-region", "--merge-band", "test5-constant", "BD", "test3", "strata", "well"})
     CHECK(o.out.find(opt) != std::string::npos);
 }
 

@@ -76,6 +76,28 @@ TEST_CASE("junction seeds are those whose cells touch the cutting plane") {
   for (double r : j.ball_radius) CHECK(r >= 0);
 }
 
+TEST_CASE("a junction band grows V-bar by whole Delaunay rings and frees the seeds inside it") {
+  const Box box;
+  const auto seeds = random_seeds(2000, 5);
+  const Junction plain = find_junction(box, seeds, 0, 0.5);
+  const Junction band = find_junction(box, seeds, 0, 0.5, 2);
+  const std::set<int> moving(band.moving.begin(), band.moving.end());
+  CHECK(std::is_sorted(band.moving.begin(), band.moving.end()));
+  CHECK(moving.size() == band.moving.size());
+  // V-bar and its first ring (the plain junction's V1) are all in the band.
+  for (int i : plain.moving) CHECK(moving.count(i));
+  for (int i : plain.ring1) CHECK(moving.count(i));
+  CHECK(band.moving.size() > plain.moving.size() + plain.ring1.size());
+  std::set<int> all = moving;
+  for (int i : band.ring1) CHECK(all.insert(i).second);
+  for (int i : band.ring2) CHECK(all.insert(i).second);
+  // Seeds two rings inside the band meet no fixed tetrahedron: their ball is the box.
+  int free = 0, bound = 0;
+  for (double r : band.ball_radius) (r == box.diagonal() ? free : bound) += 1;
+  CHECK(free > 0);
+  CHECK(bound > 0);
+}
+
 TEST_CASE("the junction and its balls do not depend on the thread count where the triangulation is built in parallel") {
   // 25,000 seeds: CGAL inserts them concurrently on two threads, which leaves
   // the tetrahedra and their corners in an order that varies from run to run;
@@ -137,50 +159,75 @@ TEST_CASE("the gradient of the restricted energy (eq. 9) matches central differe
 }
 
 TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 unchanged") {
-  const Box box;
-  const Domain cube = make_cube_grid(1);
-  const Field field = make_field("constant", cube);
+  // A bar along the cut's axis, so that most cells lie beyond V1, even beyond a band of two rings.
+  Box box;
+  box.hi = Vec3(2, 0.5, 0.5);
+  const double cut = 1;
+  const Field field = make_field("constant", make_cube_grid(1));
   // Two children optimised apart, then concatenated.
   Box left = box, right = box;
-  left.hi.x() = 0.5;
-  right.lo.x() = 0.5;
+  left.hi.x() = cut;
+  right.lo.x() = cut;
   SolverOptions solver;
   solver.p = 4;
   solver.max_iterations = 10;
-  std::vector<Vec3> seeds = optimise(sample_seeds(left, field, 120, 1), Region::of_box(left), field, solver).seeds;
-  const auto r = optimise(sample_seeds(right, field, 120, 2), Region::of_box(right), field, solver).seeds;
+  std::vector<Vec3> seeds = optimise(sample_seeds(left, field, 800, 1), Region::of_box(left), field, solver).seeds;
+  const auto r = optimise(sample_seeds(right, field, 800, 2), Region::of_box(right), field, solver).seeds;
   seeds.insert(seeds.end(), r.begin(), r.end());
-  const Junction j = find_junction(box, seeds, 0, 0.5);
+  const Junction j = find_junction(box, seeds, 0, cut);
   const std::vector<double> before = cell_volumes(box, seeds);
   std::vector<Vec3> merged = seeds;
-  const MergeReport rep = merge_children(box, 0, 0.5, LpModel(field), merged, solver, MergeOptions{});
+  const MergeReport rep = merge_children(box, 0, cut, LpModel(field), merged, solver, MergeOptions{});
   CHECK(rep.junction_seeds == static_cast<int>(j.moving.size()));
   CHECK(rep.energy_after < rep.energy_before);
   const std::vector<double> after = cell_volumes(box, merged);
   std::set<int> near(j.moving.begin(), j.moving.end());
   near.insert(j.ring1.begin(), j.ring1.end());
-  int moved = 0;
+  int moved = 0, far = 0;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     if (near.count(static_cast<int>(i))) {
       moved += merged[i] != seeds[i];
       continue;
     }
+    ++far;
     CHECK(merged[i] == seeds[i]);
     CHECK(after[i] == Approx(before[i]).epsilon(1e-12));
   }
   CHECK(moved > 0);
+  CHECK(far > 1000);
 
   // Several rounds, each with its own junction: still only cells near the cut change.
   std::vector<Vec3> rounds = seeds;
   MergeOptions three_rounds;
   three_rounds.rounds = 3;
-  merge_children(box, 0, 0.5, LpModel(field), rounds, solver, three_rounds);
+  merge_children(box, 0, cut, LpModel(field), rounds, solver, three_rounds);
   const LpEnergy lp(field, 4);
   CHECK(evaluate(Region::of_box(box), lp, rounds).energy < evaluate(Region::of_box(box), lp, merged).energy);
   const std::vector<double> after3 = cell_volumes(box, rounds);
   const double h = std::cbrt(box.volume() / seeds.size());
   for (std::size_t i = 0; i < seeds.size(); ++i)
-    if (std::abs(seeds[i].x() - 0.5) > 4 * h) CHECK(after3[i] == Approx(before[i]).epsilon(1e-12));
+    if (std::abs(seeds[i].x() - cut) > 4 * h) CHECK(after3[i] == Approx(before[i]).epsilon(1e-12));
+
+  // A band of two rings: lower than V-bar alone, and still only the band's cells and V1's change.
+  std::vector<Vec3> banded = seeds;
+  MergeOptions two_rings;
+  two_rings.band = 2;
+  const MergeReport band = merge_children(box, 0, cut, LpModel(field), banded, solver, two_rings);
+  const Junction jb = find_junction(box, seeds, 0, cut, 2);
+  CHECK(band.junction_seeds == static_cast<int>(jb.moving.size()));
+  CHECK(band.energy_after < rep.energy_after + (band.energy_before - rep.energy_before));
+  CHECK(evaluate(Region::of_box(box), lp, banded).energy < evaluate(Region::of_box(box), lp, merged).energy);
+  std::set<int> band_near(jb.moving.begin(), jb.moving.end());
+  band_near.insert(jb.ring1.begin(), jb.ring1.end());
+  const std::vector<double> after_band = cell_volumes(box, banded);
+  int band_far = 0;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    if (band_near.count(static_cast<int>(i))) continue;
+    ++band_far;
+    CHECK(banded[i] == seeds[i]);
+    CHECK(after_band[i] == Approx(before[i]).epsilon(1e-12));
+  }
+  CHECK(band_far > 300);
 }
 
 TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {

@@ -19,6 +19,12 @@ struct MergeOptions {
   /// One by default, as in the paper: on BD at N = 100,000 three rounds made
   /// the merges cost more than the leaves.
   int rounds = 1;
+  /// Rings of Delaunay neighbours added to V-bar: the balls then bound only
+  /// the band's outer seeds, and the seeds inside it relax the layers that
+  /// the children's box walls left. 0 (the paper's V-bar) by default: on the
+  /// cube and TC at N = 20,000 a band bought less energy per second than
+  /// larger leaves (README, Status).
+  int band = 0;
   void validate() const;   ///< throws InputError
 };
 
