@@ -61,6 +61,43 @@ Options hierarchical(int seeds, int leaf, int depth, int p) {
   return opt;
 }
 
+// A bar along the cut's axis (x = 1) and its two halves optimised apart, then
+// concatenated: most cells lie beyond V1, even beyond a band of two rings.
+struct Children {
+  Box box;
+  double cut = 1;
+  Field field = make_field("constant", make_cube_grid(1));
+  SolverOptions solver;
+  std::vector<Vec3> seeds;
+  Children() {
+    box.hi = Vec3(2, 0.5, 0.5);
+    Box left = box, right = box;
+    left.hi.x() = cut;
+    right.lo.x() = cut;
+    solver.p = 4;
+    solver.max_iterations = 10;
+    seeds = optimise(sample_seeds(left, field, 800, 1), Region::of_box(left), field, solver).seeds;
+    const auto r = optimise(sample_seeds(right, field, 800, 2), Region::of_box(right), field, solver).seeds;
+    seeds.insert(seeds.end(), r.begin(), r.end());
+  }
+};
+
+// Checks that the seeds and cells beyond the junction's V-bar and V1 are as
+// they were; returns how many there are.
+int check_unchanged_beyond_v1(const Children& c, const Junction& j, const std::vector<Vec3>& merged) {
+  std::set<int> near(j.moving.begin(), j.moving.end());
+  near.insert(j.ring1.begin(), j.ring1.end());
+  const std::vector<double> before = cell_volumes(c.box, c.seeds), after = cell_volumes(c.box, merged);
+  int far = 0;
+  for (std::size_t i = 0; i < c.seeds.size(); ++i) {
+    if (near.count(static_cast<int>(i))) continue;
+    ++far;
+    CHECK(merged[i] == c.seeds[i]);
+    CHECK(after[i] == Approx(before[i]).epsilon(1e-12));
+  }
+  return far;
+}
+
 }  // namespace
 
 TEST_CASE("junction seeds are those whose cells touch the cutting plane") {
@@ -159,75 +196,43 @@ TEST_CASE("the gradient of the restricted energy (eq. 9) matches central differe
 }
 
 TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 unchanged") {
-  // A bar along the cut's axis, so that most cells lie beyond V1, even beyond a band of two rings.
-  Box box;
-  box.hi = Vec3(2, 0.5, 0.5);
-  const double cut = 1;
-  const Field field = make_field("constant", make_cube_grid(1));
-  // Two children optimised apart, then concatenated.
-  Box left = box, right = box;
-  left.hi.x() = cut;
-  right.lo.x() = cut;
-  SolverOptions solver;
-  solver.p = 4;
-  solver.max_iterations = 10;
-  std::vector<Vec3> seeds = optimise(sample_seeds(left, field, 800, 1), Region::of_box(left), field, solver).seeds;
-  const auto r = optimise(sample_seeds(right, field, 800, 2), Region::of_box(right), field, solver).seeds;
-  seeds.insert(seeds.end(), r.begin(), r.end());
-  const Junction j = find_junction(box, seeds, 0, cut);
-  const std::vector<double> before = cell_volumes(box, seeds);
-  std::vector<Vec3> merged = seeds;
-  const MergeReport rep = merge_children(box, 0, cut, LpModel(field), merged, solver, MergeOptions{});
+  const Children c;
+  const Junction j = find_junction(c.box, c.seeds, 0, c.cut);
+  std::vector<Vec3> merged = c.seeds;
+  const MergeReport rep = merge_children(c.box, 0, c.cut, LpModel(c.field), merged, c.solver, MergeOptions{});
   CHECK(rep.junction_seeds == static_cast<int>(j.moving.size()));
   CHECK(rep.energy_after < rep.energy_before);
-  const std::vector<double> after = cell_volumes(box, merged);
-  std::set<int> near(j.moving.begin(), j.moving.end());
-  near.insert(j.ring1.begin(), j.ring1.end());
-  int moved = 0, far = 0;
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
-    if (near.count(static_cast<int>(i))) {
-      moved += merged[i] != seeds[i];
-      continue;
-    }
-    ++far;
-    CHECK(merged[i] == seeds[i]);
-    CHECK(after[i] == Approx(before[i]).epsilon(1e-12));
-  }
+  int moved = 0;
+  for (int i : j.moving) moved += merged[i] != c.seeds[i];
   CHECK(moved > 0);
-  CHECK(far > 1000);
+  CHECK(check_unchanged_beyond_v1(c, j, merged) > 1000);
 
   // Several rounds, each with its own junction: still only cells near the cut change.
-  std::vector<Vec3> rounds = seeds;
+  std::vector<Vec3> rounds = c.seeds;
   MergeOptions three_rounds;
   three_rounds.rounds = 3;
-  merge_children(box, 0, cut, LpModel(field), rounds, solver, three_rounds);
-  const LpEnergy lp(field, 4);
-  CHECK(evaluate(Region::of_box(box), lp, rounds).energy < evaluate(Region::of_box(box), lp, merged).energy);
-  const std::vector<double> after3 = cell_volumes(box, rounds);
-  const double h = std::cbrt(box.volume() / seeds.size());
-  for (std::size_t i = 0; i < seeds.size(); ++i)
-    if (std::abs(seeds[i].x() - cut) > 4 * h) CHECK(after3[i] == Approx(before[i]).epsilon(1e-12));
+  merge_children(c.box, 0, c.cut, LpModel(c.field), rounds, c.solver, three_rounds);
+  const LpEnergy lp(c.field, 4);
+  CHECK(evaluate(Region::of_box(c.box), lp, rounds).energy < evaluate(Region::of_box(c.box), lp, merged).energy);
+  const std::vector<double> before = cell_volumes(c.box, c.seeds), after3 = cell_volumes(c.box, rounds);
+  const double h = std::cbrt(c.box.volume() / c.seeds.size());
+  for (std::size_t i = 0; i < c.seeds.size(); ++i)
+    if (std::abs(c.seeds[i].x() - c.cut) > 4 * h) CHECK(after3[i] == Approx(before[i]).epsilon(1e-12));
+}
 
-  // A band of two rings: lower than V-bar alone, and still only the band's cells and V1's change.
-  std::vector<Vec3> banded = seeds;
+TEST_CASE("a merge band of two rings lowers the energy more and leaves cells beyond its V1 unchanged") {
+  const Children c;
+  std::vector<Vec3> merged = c.seeds, banded = c.seeds;
+  const MergeReport rep = merge_children(c.box, 0, c.cut, LpModel(c.field), merged, c.solver, MergeOptions{});
   MergeOptions two_rings;
   two_rings.band = 2;
-  const MergeReport band = merge_children(box, 0, cut, LpModel(field), banded, solver, two_rings);
-  const Junction jb = find_junction(box, seeds, 0, cut, 2);
+  const MergeReport band = merge_children(c.box, 0, c.cut, LpModel(c.field), banded, c.solver, two_rings);
+  const Junction jb = find_junction(c.box, c.seeds, 0, c.cut, 2);
   CHECK(band.junction_seeds == static_cast<int>(jb.moving.size()));
   CHECK(band.energy_after < rep.energy_after + (band.energy_before - rep.energy_before));
-  CHECK(evaluate(Region::of_box(box), lp, banded).energy < evaluate(Region::of_box(box), lp, merged).energy);
-  std::set<int> band_near(jb.moving.begin(), jb.moving.end());
-  band_near.insert(jb.ring1.begin(), jb.ring1.end());
-  const std::vector<double> after_band = cell_volumes(box, banded);
-  int band_far = 0;
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
-    if (band_near.count(static_cast<int>(i))) continue;
-    ++band_far;
-    CHECK(banded[i] == seeds[i]);
-    CHECK(after_band[i] == Approx(before[i]).epsilon(1e-12));
-  }
-  CHECK(band_far > 300);
+  const LpEnergy lp(c.field, 4);
+  CHECK(evaluate(Region::of_box(c.box), lp, banded).energy < evaluate(Region::of_box(c.box), lp, merged).energy);
+  CHECK(check_unchanged_beyond_v1(c, jb, banded) > 300);
 }
 
 TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
