@@ -16,6 +16,7 @@
 #include "cvtmesh/merge/boundary_polish.hpp"
 #include "cvtmesh/merge/density_falloff.hpp"
 #include "cvtmesh/merge/hierarchy.hpp"
+#include "cvtmesh/merge/voi_reach.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
 #include "cvtmesh/postprocess/conformity.hpp"
 #include "cvtmesh/postprocess/mesh_check.hpp"
@@ -50,9 +51,13 @@ using WithFalloff = std::function<std::unique_ptr<EnergyModel>(const Field& fall
 
 // IV-D: the hierarchy over the bounding box, then one clip by the VOI. field:
 // the Lp field whose seed density shares the seeds between boxes (OVT's
-// size_field); model: the energy of the leaves, merges and polish.
-std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, const EnergyModel& model,
-                                     const WithFalloff& with_falloff, const Options& options, Report& report) {
+// size_field); model: the energy of the leaves, merges and polish; shapes:
+// the Lp field whose metric shapes the cells, so that the nodes too far from
+// the VOI for their cells to reach it are left out (null: none is, OVT's
+// cells follow its function instead).
+std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, const Field* shapes,
+                                     const EnergyModel& model, const WithFalloff& with_falloff, const Options& options,
+                                     Report& report) {
   const Box box = domain.bounding_box();
   // A VOI that fills its box has no outside to fill: its N seeds are the mesh,
   // none is dropped and the boundary needs no polish.
@@ -80,6 +85,10 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   h.solver = options.solver;
   h.merge = options.hierarchical.merge;
   h.seed = options.random_seed;
+  if (shapes && !fills_box)
+    h.reaches_voi = [&domain, shapes, p = options.solver.p](const KdNode& node, const Box& part) {
+      return reaches_voi(domain, *shapes, p, node, part);
+    };
   if (options.on_progress)
     h.on_progress = [&options](const HierarchyProgress& hp) {
       Progress p;
@@ -119,14 +128,16 @@ std::vector<Vec3> hierarchical_seeds(const Domain& domain, const Field& field, c
   report.merge_evaluations = hr.report.merge_evaluations;
   report.status = hr.report.status;
   if (report.status == Termination::Converged) report.status = report.polish_status;
-  auto count = [](std::vector<std::pair<std::string, int>>& tally, Termination t) {
+  auto count_as = [](std::vector<std::pair<std::string, int>>& tally, const std::string& status) {
     for (auto& [name, n] : tally)
-      if (name == to_string(t)) return void(++n);
-    tally.emplace_back(to_string(t), 1);
+      if (name == status) return void(++n);
+    tally.emplace_back(status, 1);
   };
+  auto count = [&](std::vector<std::pair<std::string, int>>& tally, Termination t) { count_as(tally, to_string(t)); };
   for (std::size_t n = 0; n < hr.tree.node.size(); ++n) {
-    if (hr.tree.node[n].leaf()) count(report.leaf_status, hr.report.leaf_status[n]);
-    else count(report.merge_status, hr.report.merge[n].status);
+    auto& tally = hr.tree.node[n].leaf() ? report.leaf_status : report.merge_status;
+    if (hr.report.outside[n]) count_as(tally, "outside_voi");
+    else count(tally, hr.tree.node[n].leaf() ? hr.report.leaf_status[n] : hr.report.merge[n].status);
   }
   report.stage_seconds = {{"split", hr.report.split_seconds},
                           {"leaves", hr.report.leaves_seconds},
@@ -227,11 +238,12 @@ void add_hierarchical(Report& into, const Report& part) {
 // The pipeline for one energy model: the seeds optimised by the method, the
 // mesh of the model's diagram, the report. `sizes`: the Lp field whose
 // density the first seeds are drawn from and whose seed density the
-// hierarchy shares out (the field itself, or OVT's size_field). `regions`:
+// hierarchy shares out (the field itself, or OVT's size_field); `shapes`: the
+// Lp field of the cells' metric (hierarchical_seeds), null for OVT. `regions`:
 // the VOI's regions, one part each, meshed region by region (else null, and
 // one part: the whole VOI).
 Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const std::vector<SubDomain>* regions,
-                    const Field& sizes, const WithFalloff& with_falloff, const Options& options) {
+                    const Field& sizes, const Field* shapes, const WithFalloff& with_falloff, const Options& options) {
   const ThreadLimit limit(options.threads);
   const auto start = std::chrono::steady_clock::now();
   Options timed = options;
@@ -273,7 +285,7 @@ Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const 
       if (regions) out.report.regions.push_back({(*regions)[k].region, part.seeds, 0, s.iterations, 0, s.status});
     } else {
       Report pr;
-      seeds = hierarchical_seeds(*part.domain, sizes, *part.model, with_falloff, po, pr);
+      seeds = hierarchical_seeds(*part.domain, sizes, shapes, *part.model, with_falloff, po, pr);
       if (regions) {
         out.report.regions.push_back({(*regions)[k].region, static_cast<int>(seeds.size()), 0,
                                       pr.leaf_iterations + pr.merge_iterations + pr.polish_iterations, 0, pr.status});
@@ -416,7 +428,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   };
   if (options.region_seeds.empty()) {
     const std::unique_ptr<EnergyModel> model = model_in(domain);
-    Result out = run_pipeline(domain, {Part{&domain, model.get(), options.seeds}}, nullptr, field, with_falloff, options);
+    Result out = run_pipeline(domain, {Part{&domain, model.get(), options.seeds}}, nullptr, field, &field, with_falloff, options);
     out.report.field = field.name();
     out.report.normalisation = to_string(field.normalisation());
     return out;
@@ -428,7 +440,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
     models.push_back(model_in(r.domain));
     parts.push_back({&r.domain, models.back().get(), options.region_seeds.at(r.region)});
   }
-  Result out = run_pipeline(domain, parts, &regions, field, with_falloff, options);
+  Result out = run_pipeline(domain, parts, &regions, field, &field, with_falloff, options);
   out.report.field = field.name();
   out.report.normalisation = to_string(field.normalisation());
   return out;
@@ -471,7 +483,7 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
     refinement = refine_ovt(refined.initial_seeds, domain, model, rho, options.ovt.max_seeds);
     refined.seeds = static_cast<int>(refined.initial_seeds.size());
   }
-  Result out = run_pipeline(domain, {Part{&domain, &model, refined.seeds}}, nullptr, sizes, with_falloff, refined);
+  Result out = run_pipeline(domain, {Part{&domain, &model, refined.seeds}}, nullptr, sizes, nullptr, with_falloff, refined);
   out.report.field = f.name();
   out.report.refinement_rounds = refinement.rounds;
   out.report.refinement_inserted = refinement.inserted;

@@ -31,6 +31,8 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, const Ene
   std::vector<int> leaf_iterations(nodes, 0), leaf_evaluations(nodes, 0);
   std::vector<Termination> leaf_status(nodes, Termination::Converged);
   std::vector<MergeReport> merged(nodes);
+  std::vector<char> outside(nodes, 0);
+  auto reaches_voi = [&](const KdNode& nd, const Box& part) { return !options.reaches_voi || options.reaches_voi(nd, part); };
   // A stop asked by the progress callback reaches running solves through
   // their iteration callback, and the tasks not started yet directly.
   std::atomic<bool> stop{false};
@@ -75,6 +77,12 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, const Ene
     if (nd.leaf()) {
       const auto start = std::chrono::steady_clock::now();
       std::vector<Vec3> start_seeds = sample_seeds(nd.box, field, nd.seeds, options.seed + n);
+      if (!reaches_voi(nd, nd.box)) {
+        seeds[n] = std::move(start_seeds);
+        outside[n] = 1;
+        report_progress(true, nd.seeds, 0.0, 0.0);
+        return;
+      }
       const bool late = task_solver.deadline && start >= *task_solver.deadline;
       if (late || stop) {  // the leaf keeps its samples
         seeds[n] = std::move(start_seeds);
@@ -98,7 +106,11 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, const Ene
       std::vector<Vec3>().swap(seeds[c]);
     }
     const bool stopped = stop;
-    merged[n] = merge_children(nd.box, nd.axis, nd.cut, energy, s, task_solver, stopped ? concatenate : options.merge);
+    Box face = nd.box;  // the cut: a junction's cells lie next to it
+    face.lo[nd.axis] = face.hi[nd.axis] = nd.cut;
+    outside[n] = !reaches_voi(nd, face);
+    merged[n] = merge_children(nd.box, nd.axis, nd.cut, energy, s, task_solver,
+                               stopped || outside[n] ? concatenate : options.merge);
     if (stopped) merged[n].status = Termination::Stopped;
     seconds[n] = since(start);
     report_progress(false, nd.seeds, seconds[n], merged[n].energy_after);
@@ -109,7 +121,8 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, const Ene
   out.seeds = std::move(seeds[0]);
   for (int n = 0; n < nodes; ++n) {
     const Termination status = out.tree.node[n].leaf() ? leaf_status[n] : merged[n].status;
-    if (out.report.status == Termination::Converged) out.report.status = status;
+    if (outside[n]) ++(out.tree.node[n].leaf() ? out.report.outside_leaves : out.report.outside_merges);
+    else if (out.report.status == Termination::Converged) out.report.status = status;
     if (out.tree.node[n].leaf()) {
       ++out.report.leaves;
       out.report.leaves_seconds += seconds[n];
@@ -125,6 +138,7 @@ HierarchyResult optimise_hierarchy(const Box& box, const Field& field, const Ene
   }
   out.report.merge = std::move(merged);
   out.report.leaf_status = std::move(leaf_status);
+  out.report.outside = std::move(outside);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <atomic>
+#include <functional>
 #include <random>
 #include <set>
 
@@ -18,6 +19,7 @@
 #include "cvtmesh/merge/junction.hpp"
 #include "cvtmesh/merge/merge.hpp"
 #include "cvtmesh/merge/restricted_energy.hpp"
+#include "cvtmesh/merge/voi_reach.hpp"
 #include "cvtmesh/postprocess/conformity.hpp"
 #include "support/thread_runs.hpp"
 #include "support/linear_field.hpp"
@@ -327,6 +329,7 @@ TEST_CASE("a VOI that fills its bounding box gets exactly N seeds: none dropped,
   CHECK(r.report.bounding_box_seeds == 600);
   CHECK(r.report.removed_seeds == 0);
   CHECK(r.report.polish_seeds == 0);
+  for (const auto& [status, n] : r.report.leaf_status) CHECK(status != "outside_voi");
   CHECK(r.report.cells == 600);
   CHECK(r.report.valid);
   CHECK(r.report.cells_volume == Approx(box.volume()).epsilon(1e-9));
@@ -497,6 +500,88 @@ TEST_CASE("the hierarchy's leaves and merges run the energy they are given") {
   CHECK(counting.stage_calls == 2 * a.report.leaves + a.report.merges);
   CHECK(a.report.leaves == 4);
   CHECK(counting.cells > 0);
+}
+
+// The seeds of each leaf in the hierarchy's result: leaves in depth-first
+// order, child 0 first (merges keep their children's seeds in place).
+std::vector<std::pair<int, int>> leaf_ranges(const KdTree& tree) {
+  std::vector<std::pair<int, int>> range(tree.node.size(), {-1, -1});
+  int next = 0;
+  std::function<void(int)> visit = [&](int n) {
+    const KdNode& nd = tree.node[n];
+    if (!nd.leaf()) return visit(nd.child[0]), visit(nd.child[1]);
+    range[n] = {next, next + nd.seeds};
+    next += nd.seeds;
+  };
+  visit(0);
+  return range;
+}
+
+TEST_CASE("nodes out of the VOI's reach are left out, and none of their seeds gets a cell in the VOI") {
+  // TC's torus fills less than a third of its box; small leaves put many
+  // entirely in the hole or the corners.
+  const Domain torus = load_domain("torus:1,0.17");
+  const Field field = make_field("constant", torus);
+  HierarchyOptions h;
+  h.split.max_depth = 8;
+  h.split.leaf_seeds = 40;
+  h.split.p = h.solver.p = 4;
+  h.solver.lloyd_iterations = 5;
+  h.solver.max_iterations = 8;
+  h.merge.max_iterations = 8;
+  h.reaches_voi = [&](const KdNode& node, const Box& part) { return reaches_voi(torus, field, 4, node, part); };
+  const HierarchyResult hr = optimise_hierarchy(torus.bounding_box(), field, LpModel(field), 10000, h);
+  const HierarchyReport& r = hr.report;
+  REQUIRE(r.outside_leaves > 0);
+  REQUIRE(r.outside_leaves < r.leaves);
+  CHECK(r.outside_merges > 0);
+  CHECK(r.outside_merges < r.merges);
+  const auto range = leaf_ranges(hr.tree);
+  // Outside leaves keep their samples where no merge near the VOI moved
+  // them; optimised leaves move every seed.
+  int kept_outside = 0, seeds_outside = 0, kept_inside = 0;
+  for (std::size_t n = 0; n < hr.tree.node.size(); ++n) {
+    const KdNode& nd = hr.tree.node[n];
+    if (!nd.leaf()) continue;
+    const std::vector<Vec3> sample = sample_seeds(nd.box, field, nd.seeds, h.seed + n);
+    int kept = 0;
+    for (int i = 0; i < nd.seeds; ++i) kept += hr.seeds[range[n].first + i] == sample[i];
+    (r.outside[n] ? kept_outside : kept_inside) += kept;
+    if (r.outside[n]) seeds_outside += nd.seeds;
+  }
+  CHECK(kept_inside == 0);
+  CHECK(kept_outside > seeds_outside / 2);
+  // The margin is wide enough: no seed of a leaf left out has a cell in the
+  // torus, so the clip drops them all and the mesh is made of optimised seeds.
+  const RestrictedDiagram rvd(Region::voi(torus), hr.seeds);
+  std::vector<ConvexCell> pieces;
+  int in_voi = 0;
+  for (std::size_t n = 0; n < hr.tree.node.size(); ++n) {
+    if (!hr.tree.node[n].leaf() || !r.outside[n]) continue;
+    for (int i = range[n].first; i < range[n].second; ++i) {
+      rvd.cell(i, pieces);
+      in_voi += !pieces.empty();
+    }
+  }
+  CHECK(in_voi == 0);
+}
+
+TEST_CASE("a hierarchical run counts the nodes out of the VOI's reach apart in its report") {
+  const Domain torus = load_domain("torus:1,0.17");
+  const Options opt = hierarchical(3000, 40, 8, 4);
+  const Result r = mesh(torus, make_field("constant", torus), opt);
+  auto outside = [](const std::vector<std::pair<std::string, int>>& tally) {
+    for (const auto& [status, n] : tally)
+      if (status == "outside_voi") return n;
+    return 0;
+  };
+  CHECK(outside(r.report.leaf_status) > 0);
+  CHECK(outside(r.report.merge_status) > 0);
+  CHECK(r.report.valid);
+  CHECK(r.report.cells == 3000);
+  CHECK(r.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
+  const std::string json = report_json(r.report);
+  CHECK(json.find("\"outside_voi\"") != std::string::npos);
 }
 
 TEST_CASE("the Levy-Liu energy is refused by the hierarchy, whose leaves are boxes") {

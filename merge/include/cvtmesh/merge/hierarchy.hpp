@@ -33,6 +33,12 @@ struct HierarchyOptions {
   /// merges end at their next iteration, leaves not started keep their
   /// samples and merges only concatenate (status stopped).
   std::function<bool(const HierarchyProgress&)> on_progress;
+  /// Whether the cells of a node's seeds may reach the VOI (the node, and the
+  /// part of its box in question: the leaf's box, or the merge's cut face).
+  /// A leaf for which it is false keeps its samples, unoptimised, and a merge
+  /// only concatenates: the clip drops those seeds or leaves them outside the
+  /// VOI's cells. Empty: every node matters (a VOI that fills its box).
+  std::function<bool(const KdNode& node, const Box& part)> reaches_voi;
 };
 
 struct HierarchyReport {
@@ -45,7 +51,9 @@ struct HierarchyReport {
   double optimise_wall_seconds = 0;
   std::vector<MergeReport> merge;  ///< by tree node, for inner nodes
   std::vector<Termination> leaf_status;  ///< by tree node, for leaves
-  /// Converged when every leaf and merge converged, else the first other status (in node order).
+  std::vector<char> outside;  ///< by tree node: too far from the VOI to be optimised (reaches_voi)
+  int outside_leaves = 0, outside_merges = 0;
+  /// Converged when every optimised leaf and merge converged, else the first other status (in node order).
   Termination status = Termination::Converged;
 };
 
