@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 
 #include "cvtmesh/io/atomic_file.hpp"
@@ -15,112 +17,165 @@ namespace cvtmesh {
 
 namespace {
 
-// The arrays of the grid, in the order of the file.
-struct Arrays {
-  std::vector<std::int64_t> connectivity, offsets, faces, face_offsets;
+// The grid cell by cell: its per-cell arrays whole, and its point lists
+// (connectivity, and for polyhedra faces) produced one cell at a time, so
+// that a large mesh is never held twice: connectivity lists each cell's
+// distinct points; faces, per cell, the face count then each face's size and
+// points, oriented outwards from that cell.
+struct Grid {
+  using Values = std::function<void(int cell, std::vector<std::int64_t>& out)>;
+  std::vector<std::int64_t> offsets, face_offsets;  // cumulative ends; face_offsets empty without faces
   std::vector<std::uint8_t> types;
+  Values connectivity, faces;
+  int cells() const { return static_cast<int>(types.size()); }
+  // Calls visit(values of a run of cells) in order, one cell at a time.
+  template <class Visit>
+  void each(const Values& values, Visit&& visit) const {
+    std::vector<std::int64_t> cell;
+    for (int c = 0; c < cells(); ++c) {
+      cell.clear();
+      values(c, cell);
+      visit(cell);
+    }
+  }
 };
 
-// connectivity: each cell's distinct points; faces: per cell, the face count
-// then each face's size and points, oriented outwards from that cell.
-Arrays arrays_of(const PolyMesh& mesh) {
-  Arrays a;
-  const auto cell_faces = mesh.cell_faces();
-  std::vector<int> pts;
-  for (int c = 0; c < mesh.cell_count(); ++c) {
-    pts.clear();
-    a.faces.push_back(static_cast<std::int64_t>(cell_faces[c].size()));
-    for (int f : cell_faces[c]) {
+Grid polyhedra(const PolyMesh& mesh) {
+  Grid g;
+  auto cell_faces = std::make_shared<const std::vector<std::vector<int>>>(mesh.cell_faces());
+  g.faces = [&mesh, cell_faces](int c, std::vector<std::int64_t>& out) {
+    out.push_back(static_cast<std::int64_t>((*cell_faces)[c].size()));
+    for (int f : (*cell_faces)[c]) {
       const int* loop = mesh.face_begin(f);
       const int n = mesh.face_size(f);
-      a.faces.push_back(n);
-      for (int k = 0; k < n; ++k) {
-        const int v = mesh.owner[f] == c ? loop[k] : loop[n - 1 - k];
-        a.faces.push_back(v);
-        pts.push_back(v);
-      }
+      out.push_back(n);
+      for (int k = 0; k < n; ++k) out.push_back(mesh.owner[f] == c ? loop[k] : loop[n - 1 - k]);
     }
-    std::sort(pts.begin(), pts.end());
-    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-    a.connectivity.insert(a.connectivity.end(), pts.begin(), pts.end());
-    a.offsets.push_back(static_cast<std::int64_t>(a.connectivity.size()));
-    a.face_offsets.push_back(static_cast<std::int64_t>(a.faces.size()));
+  };
+  g.connectivity = [&mesh, cell_faces](int c, std::vector<std::int64_t>& out) {
+    for (int f : (*cell_faces)[c]) out.insert(out.end(), mesh.face_begin(f), mesh.face_begin(f) + mesh.face_size(f));
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  };
+  g.types.assign(mesh.cell_count(), 42);  // VTK_POLYHEDRON
+  std::int64_t points = 0, face_values = 0;
+  std::vector<std::int64_t> cell;
+  for (int c = 0; c < mesh.cell_count(); ++c) {
+    cell.clear();
+    g.connectivity(c, cell);
+    g.offsets.push_back(points += static_cast<std::int64_t>(cell.size()));
+    face_values += 1;
+    for (int f : (*cell_faces)[c]) face_values += 1 + mesh.face_size(f);
+    g.face_offsets.push_back(face_values);
   }
-  a.types.assign(mesh.cell_count(), 42);  // VTK_POLYHEDRON
-  return a;
+  return g;
 }
 
 // The bytes of one array as VTK reads them from appended raw data: with zlib,
 // a header [#blocks, block size, size of a partial last block (0 if none),
 // compressed size of each block] then the compressed blocks; without, the byte
-// count then the bytes. Header words are UInt64 (header_type="UInt64").
+// count then the bytes. Header words are UInt64 (header_type="UInt64"). An
+// array is given in pieces (begin, write..., end), and compressed a block at
+// a time as its pieces arrive.
 class AppendedData {
  public:
   explicit AppendedData(bool compress) : compress_(compress) {}
-  /// Appends `bytes` bytes at `data`; returns the array's offset.
-  std::size_t add(const void* data, std::size_t bytes) {
+  /// Starts an array of `bytes` bytes; returns its offset.
+  std::size_t begin(std::size_t bytes) {
     const std::size_t offset = blob_.size();
+    left_ = bytes;
     if (!compress_) {
       put(static_cast<std::uint64_t>(bytes));
-      append(data, bytes);
       return offset;
     }
-#ifdef CVTMESH_WITH_ZLIB
-    const std::size_t block = 1 << 20;
     const std::size_t blocks = bytes == 0 ? 0 : (bytes + block - 1) / block;
     put(static_cast<std::uint64_t>(blocks));
     put(static_cast<std::uint64_t>(block));
     put(static_cast<std::uint64_t>(bytes % block));
-    const std::size_t sizes = blob_.size();
+    sizes_ = blob_.size();
     for (std::size_t b = 0; b < blocks; ++b) put(std::uint64_t{0});
-    const auto* in = static_cast<const Bytef*>(data);
-    for (std::size_t b = 0; b < blocks; ++b) {
-      const std::size_t n = std::min(block, bytes - b * block);
-      uLongf out = compressBound(static_cast<uLong>(n));
-      const std::size_t at = blob_.size();
-      blob_.resize(at + out);
-      if (compress2(reinterpret_cast<Bytef*>(&blob_[at]), &out, in + b * block, static_cast<uLong>(n), 6) != Z_OK)
-        throw std::runtime_error("zlib could not compress a VTU data array");
-      blob_.resize(at + out);
-      const std::uint64_t size = out;
-      std::memcpy(&blob_[sizes + 8 * b], &size, 8);
+    return offset;
+  }
+  /// The array's next n bytes.
+  void write(const void* data, std::size_t n) {
+    if (n > left_) throw std::logic_error("a VTU data array got more bytes than it announced");
+    left_ -= n;
+    if (!compress_) return append(data, n);
+    const char* in = static_cast<const char*>(data);
+    while (n > 0) {
+      const std::size_t take = std::min(n, block - raw_.size());
+      raw_.append(in, take);
+      in += take, n -= take;
+      if (raw_.size() == block || left_ == 0) flush();
     }
-#endif
+  }
+  void end() const {
+    if (left_ != 0 || !raw_.empty()) throw std::logic_error("a VTU data array got fewer bytes than it announced");
+  }
+  std::size_t add(const void* data, std::size_t bytes) {
+    const std::size_t offset = begin(bytes);
+    write(data, bytes);
+    end();
     return offset;
   }
   const std::string& bytes() const { return blob_; }
 
  private:
+  static constexpr std::size_t block = 1 << 20;
+  void flush() {
+#ifdef CVTMESH_WITH_ZLIB
+    uLongf out = compressBound(static_cast<uLong>(raw_.size()));
+    const std::size_t at = blob_.size();
+    blob_.resize(at + out);
+    if (compress2(reinterpret_cast<Bytef*>(&blob_[at]), &out, reinterpret_cast<const Bytef*>(raw_.data()),
+                  static_cast<uLong>(raw_.size()), 6) != Z_OK)
+      throw std::runtime_error("zlib could not compress a VTU data array");
+    blob_.resize(at + out);
+    const std::uint64_t size = out;
+    std::memcpy(&blob_[sizes_], &size, 8);
+    sizes_ += 8;
+#endif
+    raw_.clear();
+  }
   void put(std::uint64_t v) { append(&v, 8); }
   void append(const void* data, std::size_t n) { blob_.append(static_cast<const char*>(data), n); }
   bool compress_;
   std::string blob_;
+  std::string raw_;       // the block being filled
+  std::size_t left_ = 0;  // bytes of the array still to come
+  std::size_t sizes_ = 0; // where the next block's compressed size goes
 };
 
 // The grid's points and cells; polyhedra also have faces and faceoffsets.
-void write_ascii(std::ofstream& out, const std::vector<Vec3>& points, const Arrays& a,
+void write_ascii(std::ofstream& out, const std::vector<Vec3>& points, const Grid& g,
                  const std::vector<CellArray>& cell_data) {
   out.precision(17);
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
       << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
-      << a.types.size() << "\">\n";
+      << g.cells() << "\">\n";
   out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const Vec3& p : points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   out << "</DataArray>\n</Points>\n<Cells>\n";
-  auto array = [&](const char* name, const std::vector<std::int64_t>& v) {
+  // Sixteen values a line.
+  auto array = [&](const char* name, auto&& each) {
     out << "<DataArray type=\"Int64\" Name=\"" << name << "\" format=\"ascii\">\n";
-    for (std::size_t k = 0; k < v.size(); ++k) out << v[k] << ((k + 1) % 16 ? ' ' : '\n');
+    std::size_t k = 0;
+    each([&](const std::vector<std::int64_t>& v) {
+      for (std::int64_t x : v) out << x << ((++k) % 16 ? ' ' : '\n');
+    });
     out << "\n</DataArray>\n";
   };
-  array("connectivity", a.connectivity);
-  array("offsets", a.offsets);
+  auto whole = [](const std::vector<std::int64_t>& v) { return [&v](auto&& visit) { visit(v); }; };
+  auto cells = [&g](const Grid::Values& values) { return [&g, &values](auto&& visit) { g.each(values, visit); }; };
+  array("connectivity", cells(g.connectivity));
+  array("offsets", whole(g.offsets));
   out << "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::size_t c = 0; c < a.types.size(); ++c) out << int(a.types[c]) << ((c + 1) % 32 ? ' ' : '\n');
+  for (std::size_t c = 0; c < g.types.size(); ++c) out << int(g.types[c]) << ((c + 1) % 32 ? ' ' : '\n');
   out << "\n</DataArray>\n";
-  if (!a.face_offsets.empty()) {
-    array("faces", a.faces);
-    array("faceoffsets", a.face_offsets);
+  if (!g.face_offsets.empty()) {
+    array("faces", cells(g.faces));
+    array("faceoffsets", whole(g.face_offsets));
   }
   out << "</Cells>\n<CellData>\n";
   for (const CellArray& c : cell_data) {
@@ -131,31 +186,40 @@ void write_ascii(std::ofstream& out, const std::vector<Vec3>& points, const Arra
   out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
-void write_appended(std::ofstream& out, const std::vector<Vec3>& points, const Arrays& a,
+void write_appended(std::ofstream& out, const std::vector<Vec3>& points, const Grid& g,
                     const std::vector<CellArray>& cell_data, bool compress) {
   AppendedData data(compress);
-  auto array = [&](const char* type, const std::string& name, int components, const void* values, std::size_t bytes) {
+  auto tag = [&](const char* type, const std::string& name, int components, std::size_t offset) {
     out << "<DataArray type=\"" << type << "\"";
     if (!name.empty()) out << " Name=\"" << name << "\"";
     if (components > 1) out << " NumberOfComponents=\"" << components << "\"";
-    out << " format=\"appended\" offset=\"" << data.add(values, bytes) << "\"/>\n";
+    out << " format=\"appended\" offset=\"" << offset << "\"/>\n";
+  };
+  auto array = [&](const char* type, const std::string& name, int components, const void* values, std::size_t bytes) {
+    tag(type, name, components, data.add(values, bytes));
   };
   auto int64 = [&](const char* name, const std::vector<std::int64_t>& v) {
     array("Int64", name, 1, v.data(), 8 * v.size());
   };
+  // An array of `count` values produced cell by cell.
+  auto int64_cells = [&](const char* name, const Grid::Values& values, std::int64_t count) {
+    tag("Int64", name, 1, data.begin(8 * static_cast<std::size_t>(count)));
+    g.each(values, [&](const std::vector<std::int64_t>& v) { data.write(v.data(), 8 * v.size()); });
+    data.end();
+  };
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
       << " header_type=\"UInt64\"" << (compress ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n"
       << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
-      << a.types.size() << "\">\n<Points>\n";
+      << g.cells() << "\">\n<Points>\n";
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "points are stored as packed triples");
   array("Float64", "", 3, points.data(), sizeof(Vec3) * points.size());
   out << "</Points>\n<Cells>\n";
-  int64("connectivity", a.connectivity);
-  int64("offsets", a.offsets);
-  array("UInt8", "types", 1, a.types.data(), a.types.size());
-  if (!a.face_offsets.empty()) {
-    int64("faces", a.faces);
-    int64("faceoffsets", a.face_offsets);
+  int64_cells("connectivity", g.connectivity, g.offsets.empty() ? 0 : g.offsets.back());
+  int64("offsets", g.offsets);
+  array("UInt8", "types", 1, g.types.data(), g.types.size());
+  if (!g.face_offsets.empty()) {
+    int64_cells("faces", g.faces, g.face_offsets.back());
+    int64("faceoffsets", g.face_offsets);
   }
   out << "</Cells>\n<CellData>\n";
   for (const CellArray& c : cell_data) array("Float64", c.name, 1, c.value.data(), 8 * c.value.size());
@@ -164,14 +228,14 @@ void write_appended(std::ofstream& out, const std::vector<Vec3>& points, const A
   out << "\n</AppendedData>\n</VTKFile>\n";
 }
 
-void write_grid(const std::string& path, const std::vector<Vec3>& points, const Arrays& arrays,
+void write_grid(const std::string& path, const std::vector<Vec3>& points, const Grid& grid,
                 const std::vector<CellArray>& cell_data, VtuEncoding encoding) {
   for (const CellArray& a : cell_data)
-    if (a.value.size() != arrays.types.size())
+    if (a.value.size() != grid.types.size())
       throw std::invalid_argument("cell array '" + a.name + "' does not have one value per cell");
   AtomicFile file(path);
-  if (encoding == VtuEncoding::Ascii) write_ascii(file.stream(), points, arrays, cell_data);
-  else write_appended(file.stream(), points, arrays, cell_data, vtu_compression_available());
+  if (encoding == VtuEncoding::Ascii) write_ascii(file.stream(), points, grid, cell_data);
+  else write_appended(file.stream(), points, grid, cell_data, vtu_compression_available());
   file.commit();
 }
 
@@ -179,19 +243,19 @@ void write_grid(const std::string& path, const std::vector<Vec3>& points, const 
 
 void write_vtu(const std::string& path, const PolyMesh& mesh, const std::vector<CellArray>& cell_data,
                VtuEncoding encoding) {
-  write_grid(path, mesh.points, arrays_of(mesh), cell_data, encoding);
+  write_grid(path, mesh.points, polyhedra(mesh), cell_data, encoding);
 }
 
 void write_tetrahedra_vtu(const std::string& path, const std::vector<Vec3>& points,
                           const std::vector<std::array<int, 4>>& tetrahedra, const std::vector<CellArray>& cell_data,
                           VtuEncoding encoding) {
-  Arrays a;
-  for (const auto& t : tetrahedra) {
-    for (int v : t) a.connectivity.push_back(v);
-    a.offsets.push_back(static_cast<std::int64_t>(a.connectivity.size()));
-  }
-  a.types.assign(tetrahedra.size(), 10);  // VTK_TETRA
-  write_grid(path, points, a, cell_data, encoding);
+  Grid g;
+  g.connectivity = [&tetrahedra](int c, std::vector<std::int64_t>& out) {
+    out.insert(out.end(), tetrahedra[c].begin(), tetrahedra[c].end());
+  };
+  for (std::size_t t = 0; t < tetrahedra.size(); ++t) g.offsets.push_back(4 * static_cast<std::int64_t>(t + 1));
+  g.types.assign(tetrahedra.size(), 10);  // VTK_TETRA
+  write_grid(path, points, g, cell_data, encoding);
 }
 
 bool vtu_compression_available() {

@@ -91,7 +91,9 @@ TEST_CASE("the VTU writer writes whole files with one value per cell") {
 
 TEST_CASE("binary and ASCII VTU files read back to the same grid, binary bit for bit") {
   const Domain cube = make_cube_grid(2);
-  const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 200, 61));
+  // Enough cells for the faces and connectivity to span several of the
+  // writer's 1 MiB compression blocks, which it fills cell by cell.
+  const PolyMesh mesh = build_mesh(Region::voi(cube), sample_seeds(cube, make_field("iso", cube), 6000, 61));
   std::vector<double> ids(mesh.cell_seed.begin(), mesh.cell_seed.end()), third(ids.size());
   for (std::size_t c = 0; c < third.size(); ++c) third[c] = (c + 1) / 3.0;
   const std::string bin = scratch("binary.vtu"), txt = scratch("ascii.vtu");
@@ -106,6 +108,8 @@ TEST_CASE("binary and ASCII VTU files read back to the same grid, binary bit for
   CHECK(a.connectivity == b.connectivity);
   CHECK(a.offsets == b.offsets);
   CHECK(a.faces == b.faces);
+  CHECK(8 * a.faces.size() > (2u << 20));
+  CHECK(8 * a.connectivity.size() > (1u << 20));
   CHECK(a.face_offsets == b.face_offsets);
   CHECK(a.types == b.types);
   CHECK(static_cast<int>(a.types.size()) == mesh.cell_count());
