@@ -28,7 +28,7 @@ struct Grid {
   std::vector<std::uint8_t> types;
   Values connectivity, faces;
   int cells() const { return static_cast<int>(types.size()); }
-  // Calls visit(values of a run of cells) in order, one cell at a time.
+  // Calls visit(one cell's values) for each cell, in order.
   template <class Visit>
   void each(const Values& values, Visit&& visit) const {
     std::vector<std::int64_t> cell;
