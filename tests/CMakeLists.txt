@@ -58,7 +58,7 @@ set_tests_properties(package_install package_deb PROPERTIES TIMEOUT 600)
 set(CVTMESH_TEST_LIBS cvtmesh_kdtree)
 cvtmesh_test(test_kdtree kdtree/test_kdtree.cpp)
 set(CVTMESH_TEST_LIBS cvtmesh_api)
-cvtmesh_test(test_merge merge/test_merge.cpp)
+cvtmesh_test(test_merge merge/test_merge.cpp merge/test_hierarchy.cpp)
 
 # OpenFOAM's checkMesh on a box, a cube grid, a torus and the drilled sphere
 # for each method, at the defaults of an OpenFOAM case (skewed boundary faces
