@@ -4,7 +4,6 @@
 // to the seeds whose bisectors hold them. Shared by the energies that
 // differentiate their cubature exactly (energy.cpp, ovt.cpp).
 #pragma once
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -44,8 +43,8 @@ inline bool defining_faces(const ConvexCell& piece, const int* faces, int n, int
 
 // The vertex terms: dE/dv (dEdv, by vertex of the piece) carried to the seeds.
 // Vertex v solves phi_r(v) = n_r . v - d_r = 0 for its three planes, so
-// dv = -A^-T dphi (A's rows the n_r) and dE = -lambda . dphi with
-// lambda = A^-1 dE/dv. motion(face, v, dphi_i, dphi_k) gives, for a bisector
+// dv = -A^-1 dphi (A's rows the n_r) and dE = -lambda . dphi with
+// lambda = A^-T dE/dv. motion(face, v, dphi_i, dphi_k) gives, for a bisector
 // face against seed k, the derivatives of phi(v) at fixed v in x_i and x_k.
 // own gets dE_i/dx_i, cross dE_i/dx_k.
 template <class Motion>
@@ -55,15 +54,16 @@ void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, 
     int plane[3];
     if (!defining_faces(piece, faces.of(v), faces.count(v), plane)) continue;
     bool moves = false;
-    Mat3 At;  // columns: the plane normals
-    for (int r = 0; r < 3; ++r) {
-      At.col(r) = piece.face_plane(plane[r]).n;
-      moves |= piece.face_tag(plane[r]).kind() == PlaneKind::Bisector;
-    }
+    for (int r = 0; r < 3; ++r) moves |= piece.face_tag(plane[r]).kind() == PlaneKind::Bisector;
     if (!moves) continue;
-    const Eigen::PartialPivLU<Mat3> lu(At);
-    if (!(std::abs(lu.determinant()) > 0)) continue;
-    const Vec3 lambda = lu.solve(dEdv[v]);
+    // A^T lambda = dE/dv, i.e. sum_r lambda_r n_r = dE/dv; by Cramer's rule
+    // lambda_r = (n_{r+1} x n_{r+2}) . dE/dv / (n_0 . (n_1 x n_2)).
+    const Vec3 &n0 = piece.face_plane(plane[0]).n, &n1 = piece.face_plane(plane[1]).n,
+               &n2 = piece.face_plane(plane[2]).n;
+    const Vec3 c0 = n1.cross(n2), c1 = n2.cross(n0), c2 = n0.cross(n1);
+    const double det = n0.dot(c0);
+    if (!(std::abs(det) > 0)) continue;
+    const Vec3 lambda = Vec3(c0.dot(dEdv[v]), c1.dot(dEdv[v]), c2.dot(dEdv[v])) / det;
     for (int r = 0; r < 3; ++r) {
       const PlaneTag tag = piece.face_tag(plane[r]);
       if (tag.kind() != PlaneKind::Bisector) continue;
