@@ -22,6 +22,7 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/ovt.cpp
   src/evaluation.cpp
   src/sampling.cpp
+  src/spatial_order.cpp
   src/descent.cpp
   src/metric_lloyd.cpp
   src/solver.cpp)
@@ -40,8 +41,8 @@ cvtmesh_public_headers(
   cvtmesh/engine/subdomain.hpp)
 target_link_libraries(cvtmesh_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
 # CGAL only where the Delaunay and regular triangulations and the profiles of
-# the built-in volumes of revolution are built.
-set_source_files_properties(src/delaunay.cpp src/regular.cpp src/profile_mesh.cpp
+# the built-in volumes of revolution are built, and for its Hilbert sort.
+set_source_files_properties(src/delaunay.cpp src/regular.cpp src/profile_mesh.cpp src/spatial_order.cpp
                             PROPERTIES COMPILE_DEFINITIONS "CGAL_DISABLE_ROUNDING_MATH_CHECK")
 target_link_libraries(cvtmesh_engine PRIVATE CGAL::CGAL)
 # CGAL's parallel insertion (delaunay.cpp and regular.cpp only).

@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <unordered_map>
 
 #include "cvtmesh/engine/error.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
+#include "cvtmesh/engine/spatial_order.hpp"
 #include "cvtmesh/postprocess/boundary_facets.hpp"
 #include "cell_polygons.hpp"
 #include "interface_faces.hpp"
@@ -47,30 +50,48 @@ void remove_faces(PolyMesh& mesh, const std::vector<char>& keep) {
 
 // Cells of one or more restricted diagrams welded into one PolyMesh by the
 // names of their vertices. Cells are built in parallel a block at a time, so
-// that only one block's polygons are held, and welded in seed order
-// (deterministic). Each interior face is emitted by its lower seed, the
-// neighbour recorded as a seed id until every cell is numbered.
+// that only one block's polygons are held, and welded in a fixed order (seed
+// order, or along a Hilbert curve through the seeds: deterministic either
+// way). Each interior face is emitted by the cell welded first, the neighbour
+// recorded as a seed id until every cell is numbered.
+//
+// Cells are numbered in welding order. Along the curve, a name whose seeds'
+// cells are all welded is never looked up again (a cell looks up only names
+// that contain its seed), so it is forgotten: the table holds the sweep's
+// front instead of every point (six or seven per cell, about 100 bytes each).
+// Names without a seed (points of the VOI) or with atoms cut off (kMaxAtoms)
+// are kept.
 class MeshAssembly {
  public:
   explicit MeshAssembly(int seeds) : cell_of_(seeds, -1), centroid_(seeds, Vec3::Zero()) {}
 
-  /// The cells of `seeds` (ids `global`, or 0..n-1 when null) in `region`.
+  /// The cells of `seeds` (ids `global`, or 0..n-1 when null) in `region`;
+  /// `sweep`: welded along a Hilbert curve, forgetting finished names (not
+  /// where interface pieces are joined afterwards by their names).
   void add(const Region& region, const SubDomain* part, const std::vector<Vec3>& seeds, const std::vector<int>* global,
-           const BoundaryMerge& merge, std::optional<PowerSites> power) {
+           const BoundaryMerge& merge, std::optional<PowerSites> power, bool sweep) {
     const RestrictedDiagram rvd(region, seeds, std::move(power));
     std::optional<BoundaryFacets> facets;
     if (region.domain) facets.emplace(*region.domain);
     const VoiTopology voi{region.domain, facets ? &*facets : nullptr, part};
     const int n = rvd.size();
     if (region.domain && mesh_.label_name.empty()) mesh_.label_name = region.domain->label_names();
-    constexpr int kBlock = 1 << 14;
+    std::vector<int> order(n);
+    if (sweep) {
+      order = hilbert_order(seeds);
+      rank_.assign(n, 0);
+      for (int k = 0; k < n; ++k) rank_[order[k]] = k;
+    } else {
+      std::iota(order.begin(), order.end(), 0);
+    }
+    constexpr int kBlock = 1 << 12;
     std::vector<CellPolygons> cells;
     for (int first = 0; first < n; first += kBlock) {
       const int count = std::min(kBlock, n - first);
       cells.assign(count, CellPolygons{});
       parallel_for(count, [&](std::size_t k) {
         thread_local std::vector<ConvexCell> pieces;
-        const int i = first + static_cast<int>(k);
+        const int i = order[first + k];
         rvd.cell(i, pieces);
         cells[k] = cell_polygons(i, pieces, voi, rvd, seeds, global, merge);
       });
@@ -80,8 +101,10 @@ class MeshAssembly {
         throw InputError("the mesh of " + std::to_string(cell_of_.size()) + " cells outgrows PolyMesh's 32-bit indices (" +
                          std::to_string(mesh_.face_points.size()) + " face points after " +
                          std::to_string(mesh_.cell_count()) + " cells)");
-      for (int k = 0; k < count; ++k) weld(cells[k], first + k, region, part, seeds, global, voi);
+      for (int k = 0; k < count; ++k) weld(cells[k], order[first + k], region, part, seeds, global, voi);
+      if (sweep) forget_finished(first + count);
     }
+    rank_.clear();
   }
 
   /// The common refinement of the interface pieces, and the points it adds
@@ -118,6 +141,33 @@ class MeshAssembly {
   std::size_t face_count() const { return mesh_.owner.size(); }
 
  private:
+  // The mesh point of a vertex name, added at `position` if new.
+  int name(const Key& key, const Vec3& position) {
+    const auto [it, fresh] = point_of_.try_emplace(key);
+    if (fresh) {
+      it->second = {static_cast<int>(mesh_.points.size()), last_use(key)};
+      mesh_.points.push_back(position);
+    }
+    return it->second.point;
+  }
+
+  // The place in the sweep of the last cell that can look the name up: the
+  // last of its seeds (never, for names kept to the end).
+  int last_use(const Key& key) const {
+    constexpr int kept = std::numeric_limits<int>::max();
+    if (rank_.empty() || key.back() != kNone) return kept;
+    int last = -1;
+    for (std::int64_t a : key)
+      if (a != kNone && atom_kind(a) == kSeed) last = std::max(last, rank_[atom_id(a)]);
+    return last < 0 ? kept : last;
+  }
+
+  // Forgets the names whose cells are all welded (those before `welded` in the sweep).
+  void forget_finished(int welded) {
+    for (auto it = point_of_.begin(); it != point_of_.end();)
+      it = it->second.last_use < welded ? point_of_.erase(it) : std::next(it);
+  }
+
   // Appends a face of the given points (named), unless fewer than three are left.
   bool emit(const std::vector<Key>& key, const std::vector<Vec3>& position, int owner, int plane, int label,
             const std::vector<int>* order = nullptr) {
@@ -127,10 +177,8 @@ class MeshAssembly {
     const std::size_t n = order ? order->size() : key.size();
     for (std::size_t k = 0; k < n; ++k) {
       const int v = order ? (*order)[k] : static_cast<int>(k);
-      const auto [it, fresh] = point_of_.emplace(key[v], static_cast<int>(mesh_.points.size()));
-      if (fresh) mesh_.points.push_back(position[v]);
-      if (mesh_.face_points.size() == start || mesh_.face_points.back() != it->second)
-        mesh_.face_points.push_back(it->second);
+      const int point = name(key[v], position[v]);
+      if (mesh_.face_points.size() == start || mesh_.face_points.back() != point) mesh_.face_points.push_back(point);
     }
     if (mesh_.face_points.size() > start + 1 && mesh_.face_points.back() == mesh_.face_points[start])
       mesh_.face_points.pop_back();
@@ -167,7 +215,9 @@ class MeshAssembly {
       if (poly.tag.kind() == PlaneKind::Bisector) {
         nb = static_cast<int>(poly.tag.id());
         if (global) nb = (*global)[nb];
-        if (nb < i) continue;  // emitted by the neighbour (or the neighbour vanished)
+        // Emitted by the neighbour if it was welded first (or it vanished), so
+        // that the owner's cell number is below the neighbour's.
+        if (rank_.empty() ? nb < i : rank_[nb] < rank_[i]) continue;
       } else {
         plane = static_cast<int>(poly.tag.id());
         label = !region.domain ? 0
@@ -182,10 +232,8 @@ class MeshAssembly {
     for (const Polygon& poly : cp.interface) {
       InterfacePiece piece{part->face[static_cast<int>(poly.tag.id())], part->region, i, {}, {}};
       for (int v : poly.vertex) {
-        const auto [it, fresh] = point_of_.emplace(cp.key[v], static_cast<int>(mesh_.points.size()));
-        if (fresh) mesh_.points.push_back(cp.position[v]);
         piece.key.push_back(cp.key[v]);
-        piece.position.push_back(mesh_.points[it->second]);
+        piece.position.push_back(mesh_.points[name(cp.key[v], cp.position[v])]);
       }
       pieces_.push_back(std::move(piece));
     }
@@ -194,7 +242,11 @@ class MeshAssembly {
   PolyMesh mesh_;
   std::vector<int> cell_of_;  // by seed
   std::vector<Vec3> centroid_;  // by seed, of the cells with interface pieces
-  std::unordered_map<Key, int, KeyHash> point_of_;
+  struct Named {
+    int point, last_use;
+  };
+  std::unordered_map<Key, Named, KeyHash> point_of_;
+  std::vector<int> rank_;  // by seed: its cell's place in the sweep (empty: no sweep)
   std::vector<InterfacePiece> pieces_;
   bool compact_ = false;  // drop the points no face uses
 };
@@ -212,7 +264,7 @@ PolyMesh build_mesh(const Region& region, const std::vector<Vec3>& seeds, const 
                     std::optional<PowerSites> power) {
   merge.validate();
   MeshAssembly assembly(static_cast<int>(seeds.size()));
-  assembly.add(region, nullptr, seeds, nullptr, merge, std::move(power));
+  assembly.add(region, nullptr, seeds, nullptr, merge, std::move(power), true);
   return assembly.finish(assembly.face_count());
 }
 
@@ -225,7 +277,7 @@ PolyMesh build_mesh_by_region(const std::vector<SubDomain>& parts, const std::ve
     std::vector<Vec3> local;
     for (std::size_t i = 0; i < seeds.size(); ++i)
       if (seed_part[i] == static_cast<int>(r)) global.push_back(static_cast<int>(i)), local.push_back(seeds[i]);
-    assembly.add(Region::voi(parts[r].domain), &parts[r], local, &global, merge, std::nullopt);
+    assembly.add(Region::voi(parts[r].domain), &parts[r], local, &global, merge, std::nullopt, false);
   }
   const std::size_t welded = assembly.face_count();
   assembly.join_interfaces(merge);

@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <random>
 #include <set>
@@ -31,6 +33,32 @@ void check_conforming(const Region& region, const std::vector<Vec3>& seeds) {
   for (int f = 0; f < mesh.face_count(); ++f) CHECK(mesh.owner[f] != mesh.neighbour[f]);
 }
 }  // namespace
+
+TEST_CASE("cells welded along the Hilbert curve, forgetting finished names, still share every point") {
+  // 12,000 seeds: three blocks of cells, so names made in one block are
+  // looked up, or forgotten, in the next.
+  const Domain torus = make_torus(1, 0.35);
+  const std::vector<Vec3> seeds = sample_seeds(torus, make_field("iso", torus), 12000, 5);
+  const PolyMesh mesh = build_mesh(Region::voi(torus), seeds);
+  const MeshCheck check = check_mesh(mesh, torus.volume());
+  for (const auto& p : check.problems) UNSCOPED_INFO(p);
+  CHECK(check.valid);
+  CHECK(mesh.cell_count() == 12000);
+  // A point forgotten too early would come back as a second point at the same place.
+  std::vector<std::array<double, 3>> at;
+  for (const Vec3& p : mesh.points) at.push_back({p.x(), p.y(), p.z()});
+  std::sort(at.begin(), at.end());
+  CHECK(std::adjacent_find(at.begin(), at.end()) == at.end());
+  // Owners are the cells welded first: numbered below their neighbours.
+  for (int f = 0; f < mesh.face_count(); ++f)
+    if (mesh.neighbour[f] >= 0) CHECK(mesh.owner[f] < mesh.neighbour[f]);
+  // Numbered along the curve: neighbouring cells have nearby numbers.
+  double gap = 0;
+  int interior = 0;
+  for (int f = 0; f < mesh.face_count(); ++f)
+    if (mesh.neighbour[f] >= 0) gap += mesh.neighbour[f] - mesh.owner[f], ++interior;
+  CHECK(gap / interior < 0.05 * mesh.cell_count());
+}
 
 TEST_CASE("meshes of a box region are conforming and tile it") {
   Box b;
