@@ -31,6 +31,25 @@ double shape_ratio(const Mat3& covariance) {
   return ev.minCoeff() > 0 ? std::sqrt(ev.maxCoeff() / ev.minCoeff()) : INFINITY;
 }
 
+// What the report and the cell data keep of the final evaluation, per seed:
+// its cell's energy, gradient norm and shape ratio (24 bytes a seed, where
+// the evaluation holds about 260).
+struct SeedSummary {
+  double energy = 0;
+  std::vector<double> cell_energy, grad_norm, shape;
+  explicit SeedSummary(std::size_t n) : cell_energy(n), grad_norm(n), shape(n) {}
+  /// Seed ids[j] from seed j of ev (all seeds when ids is null).
+  void add(const Evaluation& ev, const std::vector<int>* ids) {
+    energy += ev.energy;
+    parallel_for(ev.cell.size(), [&](std::size_t j) {
+      const std::size_t i = ids ? static_cast<std::size_t>((*ids)[j]) : j;
+      cell_energy[i] = ev.cell[j].energy;
+      grad_norm[i] = ev.gradient[j].norm();
+      shape[i] = shape_ratio(ev.cell[j].covariance);
+    });
+  }
+};
+
 // The seeds moved by at most `amplitude` times the mean cell size, each
 // coordinate uniformly (a generator of its own, seeded by the run's seed: the
 // same seeds for any thread count).
@@ -173,27 +192,24 @@ Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const 
   }
   std::vector<std::unique_ptr<CellEnergy>> final_energy;
   for (const Part& part : parts) final_energy.push_back(part.model->at(options.solver.p, Derivatives::Total, Moments::Second));
-  Evaluation ev;
+  SeedSummary final_seeds(0);
   MeshCheck check;
   auto build = [&] {
+    final_seeds = SeedSummary(out.seeds.size());
     if (!regions) {
       const Region region = Region::voi(domain);
-      ev = evaluate(region, *final_energy[0], out.seeds);
+      final_seeds.add(evaluate(region, *final_energy[0], out.seeds), nullptr);
       out.mesh = build_mesh(region, out.seeds, options.boundary, final_energy[0]->power_sites(out.seeds));
     } else {
       // The energy is the sum of the regions' energies.
-      ev = Evaluation{};
-      ev.gradient.resize(out.seeds.size());
-      ev.cell.resize(out.seeds.size());
       for (std::size_t k = 0; k < parts.size(); ++k) {
         std::vector<int> ids;
         std::vector<Vec3> local;
         for (std::size_t i = 0; i < out.seeds.size(); ++i)
           if (seed_part[i] == static_cast<int>(k)) ids.push_back(static_cast<int>(i)), local.push_back(out.seeds[i]);
         const Evaluation e = evaluate(Region::voi(*parts[k].domain), *final_energy[k], local);
-        ev.energy += e.energy;
         out.report.regions[k].energy = e.energy;
-        for (std::size_t j = 0; j < ids.size(); ++j) ev.gradient[ids[j]] = e.gradient[j], ev.cell[ids[j]] = e.cell[j];
+        final_seeds.add(e, &ids);
       }
       out.mesh = build_mesh_by_region(*regions, out.seeds, seed_part, options.boundary);
       for (RegionSummary& r : out.report.regions) r.cells = 0;
@@ -218,7 +234,7 @@ Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const 
 
   const int cells = out.mesh.cell_count();
   std::vector<double> ratio(cells);
-  for (int c = 0; c < cells; ++c) ratio[c] = shape_ratio(ev.cell[out.mesh.cell_seed[c]].covariance);
+  for (int c = 0; c < cells; ++c) ratio[c] = final_seeds.shape[out.mesh.cell_seed[c]];
   Quality quality;
   if (options.quality_report) {
     std::vector<double> seed_id(cells), reg(cells), energy(cells), grad(cells);
@@ -226,8 +242,8 @@ Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const 
       const int i = out.mesh.cell_seed[c];
       seed_id[c] = i;
       reg[c] = out.mesh.cell_region[c];
-      energy[c] = ev.cell[i].energy;
-      grad[c] = ev.gradient[i].norm();
+      energy[c] = final_seeds.cell_energy[i];
+      grad[c] = final_seeds.grad_norm[i];
     }
     out.cell_data = {{"seed_id", seed_id}, {"region", reg}, {"volume", check.cell_volume},
                      {"energy", energy}, {"shape_ratio", ratio}, {"grad_norm", grad}};
@@ -243,7 +259,7 @@ Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const 
   r.cells = cells;
   r.p = options.solver.p;
   r.threads = ThreadLimit::active();
-  r.energy = ev.energy;
+  r.energy = final_seeds.energy;
   r.domain_volume = domain.volume();
   r.cells_volume = check.total_volume;
   r.merged_boundary_faces = out.mesh.merged_boundary_faces;
@@ -257,9 +273,7 @@ Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const 
     r.status = solved.status;
     r.stages = std::move(solved.stages);
   }
-  std::vector<double> all_grad(out.seeds.size());
-  for (std::size_t i = 0; i < out.seeds.size(); ++i) all_grad[i] = ev.gradient[i].norm();
-  r.grad_norm = Statistics::of(all_grad);
+  r.grad_norm = Statistics::of(final_seeds.grad_norm);
   r.shape_ratio = Statistics::of(ratio);
   r.history = std::move(solved.history);
   r.quality = std::move(quality.stats);
