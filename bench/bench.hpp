@@ -24,7 +24,7 @@ struct Args {
   int hier_merge_iter = -1;   ///< depths: its --merge-iter
   int leaf_seeds = 0;         ///< depths: the hierarchical method's --leaf-seeds (0: the default)
   int table_repeats = 3;      ///< table3, table4: runs per measurement, the median is reported
-  std::string out_dir;        ///< table3, table4, quick, ovt, scaling: where the JSON, meshes and pictures go (default: .)
+  std::string out_dir;        ///< the suites, ovt, scaling: where the JSON, meshes and pictures go (default: .)
   std::vector<int> sizes = {10000, 30000, 100000, 300000, 1000000};  ///< scaling: the seed counts
   bool keep_meshes = false;   ///< scaling: keep each size's VTU
 };
@@ -43,10 +43,12 @@ inline double median(std::vector<double> v) {
 
 nlohmann::json core(const Args& args);
 nlohmann::json iso(const Args& args);
-nlohmann::json flatbox(const Args& args);
+/// Fig. 5-6 and Tables I-II on the flat box (tables12.cpp).
+nlohmann::json tables12(const Args& args);
 nlohmann::json depths(const Args& args);
-/// table3, table4 or quick: the paper's Tables III and IV, each measurement a process of its own.
-nlohmann::json tables(const std::string& suite, const Args& args);
+/// table3, table4, tables12, depths or quick, saved as DIR/SUITE.json with its
+/// pictures (tables.cpp); Tables III and IV run each measurement in a process of its own.
+nlohmann::json suite(const std::string& name, const Args& args);
 /// The hierarchical method's time and memory against N, fitted and extrapolated (scaling.cpp).
 nlohmann::json scaling(const Args& args);
 /// The OVT paper's Fig. 4 and 10 and its timing (ovt.cpp).

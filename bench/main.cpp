@@ -12,7 +12,9 @@ int main(int argc, char** argv) {
   CLI::App* iso = app.add_subcommand("iso", "exact method, isotropic p = 2 in the unit box: evaluation and default run");
   core->add_option("--field", args.field, "the built-in field on cube20 (periodic: BD's)")->capture_default_str();
   for (CLI::App* sub : {core, iso}) sub->add_flag("!--no-run", args.run, "time evaluations only, not the default run");
-  CLI::App* flat = app.add_subcommand("flatbox", "Fig. 5 / Tables I-II: one cut in a flat box, before/after/exact");
+  CLI::App* tables12 =
+      app.add_subcommand("tables12", "Fig. 5-6 / Tables I-II: one cut in a flat box, before/after/exact beside the paper's");
+  tables12->alias("flatbox");
   CLI::App* depths = app.add_subcommand("depths", "exact vs hierarchical at depths 1/4/8 on a case, ratios in one run");
   depths->add_option("--case", args.case_name, "a cvtmesh --case preset (default BD)");
   depths->add_option("--depths", args.depths, "depths to compare")->capture_default_str();
@@ -26,7 +28,7 @@ int main(int argc, char** argv) {
   depths->add_option("--leaf-seeds", args.leaf_seeds, "the hierarchical runs' --leaf-seeds (default: cvtmesh's)");
   CLI::App* table3 = app.add_subcommand("table3", "Table III: TR, TC, BD at N = 100,000; LL, exact, H8; ratios and pictures");
   CLI::App* table4 = app.add_subcommand("table4", "Table IV: cube20, radial/constant/periodic, N = 10,000; LL, H1, H4");
-  CLI::App* quick = app.add_subcommand("quick", "Tables III and IV at N = 500 and 300, one run each");
+  CLI::App* quick = app.add_subcommand("quick", "table3, table4, tables12 and depths at small sizes, one run each");
   CLI::App* ovt = app.add_subcommand(
       "ovt", "the OVT paper: error rate N^(-2/3) (Fig. 4), cell aspect in a ball (Fig. 10), a Lloyd iteration at 30,000 sites");
   ovt->add_option("--seeds", args.seeds, "Fig. 4 sweeps N from 1,000 up to this (default 100,000)");
@@ -43,11 +45,12 @@ int main(int argc, char** argv) {
   for (CLI::App* sub : {table3, table4, quick}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the table's)");
     sub->add_option("--threads", args.threads, "threads (default 2)");
-    sub->add_option("--out-dir", args.out_dir, "where the JSON, the meshes and the pictures go (default: .)");
   }
+  for (CLI::App* sub : {table3, table4, tables12, depths, quick})
+    sub->add_option("--out-dir", args.out_dir, "where the JSON, the meshes and the pictures go (default: .)");
   for (CLI::App* sub : {table3, table4})
     sub->add_option("--repeats", args.table_repeats, "runs per measurement, the median is reported")->capture_default_str();
-  for (CLI::App* sub : {core, iso, flat, depths}) {
+  for (CLI::App* sub : {core, iso, tables12, depths}) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the benchmark's)");
     sub->add_option("--p", args.p, "the power p (default: the benchmark's)");
     sub->add_option("--threads", args.threads, "threads (default: the benchmark's)");
@@ -66,13 +69,9 @@ int main(int argc, char** argv) {
   try {
     const nlohmann::json out = *core     ? cvtmesh::bench::core(args)
                                : *iso    ? cvtmesh::bench::iso(args)
-                               : *flat   ? cvtmesh::bench::flatbox(args)
-                               : *table3 ? cvtmesh::bench::tables("table3", args)
-                               : *table4 ? cvtmesh::bench::tables("table4", args)
-                               : *quick  ? cvtmesh::bench::tables("quick", args)
                                : *ovt    ? cvtmesh::bench::ovt(args)
                                : *scaling ? cvtmesh::bench::scaling(args)
-                                         : cvtmesh::bench::depths(args);
+                                          : cvtmesh::bench::suite(app.get_subcommands().front()->get_name(), args);
     std::cout << out.dump(2) << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "cvtmesh-bench: error: " << e.what() << "\n";

@@ -1,9 +1,14 @@
 #!/usr/bin/env python3
-"""The pictures of cvtmesh-bench table3, table4 and quick.
+"""The pictures of cvtmesh-bench table3, table4, tables12 and quick.
 
 usage: plots.py RESULT.json OUT_DIR
 
-For each case of the result:
+For the flat box of tables12, flatbox_energy.png (Fig. 6): the exact method's
+energy against time at the target p, dots where the eq. (6) preconditioner was
+refreshed, its final energy, and the hierarchical energies before and after the
+junction re-optimisation as levels.
+
+For each case of Tables III and IV:
 - CASE_energy.png: energy against time for every method (Fig. 6). The methods
   that optimise in the VOI draw their history (the Levy-Liu one scaled by its
   final continuous over its own energy, as the bench compares them); ticks mark
@@ -102,11 +107,36 @@ def section_plot(case, label, m, out_dir):
     plt.close(fig)
 
 
+def flatbox_plot(flat, out_dir):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    history = flat["exact_history"]
+    t = [h["seconds"] for h in history]
+    e = [h["energy"] for h in history]
+    ax.plot(t, e, color="tab:blue", label="exact")
+    refreshed = [(ti, ei) for ti, ei, h in zip(t, e, history) if h["refreshed"]]
+    if refreshed:
+        ax.plot(*zip(*refreshed), ".", color="tab:red", markersize=4, label="preconditioner refreshed")
+    ax.axhline(flat["exact"]["energy"], color="tab:orange", label="exact, final")
+    ax.axhline(flat["hierarchical_after"]["energy"], color="tab:green", label="hierarchical, after")
+    ax.axhline(flat["hierarchical_before"]["energy"], color="tab:purple", linestyle="--", label="hierarchical, before")
+    ax.set_xlabel("seconds since the exact solve started")
+    ax.set_ylabel(f"Lp-CVT energy, p = {flat['p']}")
+    ax.set_yscale("log")
+    ax.set_title(f"flat box, N = {flat['seeds']}: energies (Fig. 6)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "flatbox_energy.png"), dpi=120)
+    plt.close(fig)
+
+
 def main():
     result_path, out_dir = sys.argv[1], sys.argv[2]
     with open(result_path) as f:
         result = json.load(f)
-    tables = [result[k] for k in ("table3", "table4") if k in result] or [result]
+    flat = result.get("tables12") or (result if result.get("benchmark") == "tables12" else None)
+    if flat:
+        flatbox_plot(flat, out_dir)
+    tables = [result[k] for k in ("table3", "table4") if k in result] or ([result] if "cases" in result else [])
     for table in tables:
         for case in table["cases"]:
             energy_plot(case, out_dir)

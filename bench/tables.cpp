@@ -1,7 +1,8 @@
-// cvtmesh-bench table3 | table4 | quick: the paper's comparisons (Tables III
-// and IV, section V-E), every method at its defaults, in one run.
+// cvtmesh-bench table3 | table4 | tables12 | depths | quick: the paper's
+// comparisons (Tables I-IV, sections V-D and V-E), every method at its
+// defaults, in one run, saved as DIR/SUITE.json beside its pictures.
 //
-// Each measurement is a `cvtmesh run` in a process of its own, so that its
+// Tables III and IV: each measurement is a `cvtmesh run` in a process of its own, so that its
 // wall and CPU seconds and its peak RSS (wait4's rusage) are its own; its
 // report gives iterations, evaluations, energy, statistics and status. The
 // final seeds of every method are then evaluated by `cvtmesh energy` in the
@@ -177,9 +178,11 @@ void plot(const fs::path& json, const fs::path& dir, nlohmann::json& out) {
     out["pictures"] = "drawn in " + dir.string();
 }
 
+// Saves the suite's JSON (and draws its pictures: depths has none).
 nlohmann::json finish(const std::string& name, nlohmann::json out, const fs::path& dir) {
   const fs::path json = dir / (name + ".json");
   std::ofstream(json) << out.dump(2) << "\n";
+  if (name == "depths") return out;
   plot(json, dir, out);
   std::ofstream(json) << out.dump(2) << "\n";
   return out;
@@ -187,19 +190,29 @@ nlohmann::json finish(const std::string& name, nlohmann::json out, const fs::pat
 
 }  // namespace
 
-nlohmann::json tables(const std::string& suite, const Args& args) {
+nlohmann::json suite(const std::string& name, const Args& args) {
   const fs::path dir = args.out_dir.empty() ? fs::current_path() : fs::path(args.out_dir);
   fs::create_directories(dir);
-  if (suite == "table3") return finish("table3", run_suite(table3(), args, dir), dir);
-  if (suite == "table4") return finish("table4", run_suite(table4(), args, dir), dir);
-  // quick: both tables at N = 500 and 300, one run each.
+  if (name == "table3") return finish("table3", run_suite(table3(), args, dir), dir);
+  if (name == "table4") return finish("table4", run_suite(table4(), args, dir), dir);
+  if (name == "tables12") return finish("tables12", tables12(args), dir);
+  if (name == "depths") return finish("depths", depths(args), dir);
+  // quick: every suite at a size that runs in minutes, one run each.
   Args small = args;
   small.table_repeats = 1;
+  small.repeats = 1;
   nlohmann::json out = {{"benchmark", "quick"}};
-  small.seeds = args.seeds > 0 ? args.seeds : 500;
-  out["table3"] = run_suite(table3(), small, dir);
   small.seeds = args.seeds > 0 ? args.seeds : 300;
+  out["table3"] = run_suite(table3(), small, dir);
   out["table4"] = run_suite(table4(), small, dir);
+  small.seeds = args.seeds > 0 ? args.seeds : 400;
+  out["tables12"] = tables12(small);
+  // BD with leaves small enough that depths 1, 4 and 8 are three trees.
+  small.seeds = args.seeds > 0 ? args.seeds : 1000;
+  small.leaf_seeds = 50;
+  small.match_iter = 0;
+  small.thread_scaling = false;
+  out["depths"] = depths(small);
   return finish("quick", out, dir);
 }
 

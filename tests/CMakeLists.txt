@@ -117,6 +117,12 @@ add_test(NAME checkMesh_patches_binary
                  ${CMAKE_CURRENT_BINARY_DIR}/foam_patches)
 set_tests_properties(checkMesh_patches_binary PROPERTIES TIMEOUT 300)
 
+# The benchmark suites write their JSON (and Fig. 6) in --out-dir.
+add_test(NAME bench_suites
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_bench.sh $<TARGET_FILE:cvtmesh-bench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench_suites)
+set_tests_properties(bench_suites PROPERTIES TIMEOUT 600)
+
 # Every reader fuzzed for 30 s by libFuzzer, from the committed corpus (fuzz/).
 add_test(NAME fuzz_readers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/fuzz_readers.sh 30 ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
