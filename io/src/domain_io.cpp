@@ -46,11 +46,13 @@ Domain read_tetgen(const std::string& path) {
   const std::string base = strip_extension(path);
   const std::string node_path = base + ".node", ele_path = base + ".ele";
   Tokens node(node_path);
+  const int np_line = node.line();
   const long np = node.count("the number of points");
   const long dim = node.integer("the dimension 3");
   if (dim != 3) throw InputError(node_path + ":1: expected dimension 3, found " + std::to_string(dim));
   const long nattr = node.count("the number of point attributes", 1000);
   const long nmark = node.count("the number of boundary markers (0 or 1)", 1);
+  node.check_fits(np, 4 + nattr + nmark, "the number of points", np_line);
   std::vector<Vec3> pts(np);
   long first = 0;
   for (long i = 0; i < np; ++i) {
@@ -64,10 +66,12 @@ Domain read_tetgen(const std::string& path) {
   if (first != 0 && first != 1) throw InputError(node_path + ": point numbering must start at 0 or 1");
 
   Tokens ele(ele_path);
+  const int nt_line = ele.line();
   const long nt = ele.count("the number of tetrahedra");
   const long corners = ele.integer("the number of nodes per tetrahedron (4 or 10)");
   if (corners != 4 && corners != 10) ele.fail("4 or 10 nodes per tetrahedron");
   const long tattr = ele.count("the number of region attributes", 1000);
+  ele.check_fits(nt, 1 + corners + tattr, "the number of tetrahedra", nt_line);
   std::vector<std::array<int, 4>> tets(nt);
   std::vector<int> region(nt, 0);
   for (long t = 0; t < nt; ++t) {
@@ -114,7 +118,7 @@ Domain read_medit(const std::string& path) {
       const long d = in.integer("the dimension 3");
       if (d != 3) throw InputError(path + ": only 3D meshes are supported (Dimension " + std::to_string(d) + ")");
     } else if (key == "Vertices") {
-      const long n = in.count("the number of vertices");
+      const long n = in.count("the number of vertices", 100000000, 4);
       pts.resize(n);
       for (long i = 0; i < n; ++i) {
         for (int k = 0; k < 3; ++k) pts[i][k] = in.real("a vertex coordinate");
@@ -123,7 +127,7 @@ Domain read_medit(const std::string& path) {
       have_vertices = true;
     } else if (key == "Tetrahedra") {
       if (!have_vertices) in.fail("a Vertices section before Tetrahedra");
-      const long n = in.count("the number of tetrahedra");
+      const long n = in.count("the number of tetrahedra", 100000000, 5);
       tets.resize(n);
       region.resize(n);
       for (long t = 0; t < n; ++t) {
@@ -134,7 +138,7 @@ Domain read_medit(const std::string& path) {
       // Boundary triangles carry the surface labels; the surface itself is
       // recomputed from the tetrahedra.
       if (!have_vertices) in.fail("a Vertices section before Triangles");
-      const long n = in.count("the number of triangles");
+      const long n = in.count("the number of triangles", 100000000, 4);
       for (long t = 0; t < n; ++t) {
         SurfaceLabel s;
         for (int k = 0; k < 3; ++k) s.triangle[k] = vertex();
@@ -144,7 +148,7 @@ Domain read_medit(const std::string& path) {
     } else if (key == "Edges" || key == "Corners" || key == "Ridges" || key == "RequiredVertices") {
       // Skipped, checking its shape.
       const int per = key == "Edges" ? 3 : 1;
-      const long n = in.count("the number of " + key);
+      const long n = in.count("the number of " + key, 100000000, per);
       for (long i = 0; i < n * per; ++i) in.integer("an integer of the " + key + " section");
     } else if (key == "End") {
       break;

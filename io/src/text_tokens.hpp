@@ -134,13 +134,26 @@ class Tokens {
       if (tok_[pos_++].text == word) return true;
     return false;
   }
-  long count(const std::string& what, long max = 100000000) {
+  /// A count read from a header. tokens_each > 0: each counted item takes at
+  /// least that many tokens, so the count must fit in the tokens left (a header
+  /// may announce far more than the file holds; nothing is allocated for it).
+  long count(const std::string& what, long max = 100000000, long tokens_each = 0) {
     const int at = line();
     const long n = integer(what);
     if (n < 0 || n > max)
       throw InputError(path_ + ":" + std::to_string(at) + ": " + what + " " + std::to_string(n) +
                        " is out of range");
+    check_fits(n, tokens_each, what, at);
     return n;
+  }
+  /// Throws unless n items of tokens_each tokens each fit in the tokens left
+  /// (for a count whose item size the header gives after it).
+  void check_fits(long n, long tokens_each, const std::string& what, int at) const {
+    const long left = static_cast<long>(tok_.size() - pos_);
+    if (tokens_each > 0 && n > left / tokens_each)
+      throw InputError(path_ + ":" + std::to_string(at) + ": " + what + " " + std::to_string(n) +
+                       " is more than the file holds (the file ended after " + std::to_string(left) +
+                       " more tokens, at least " + std::to_string(tokens_each) + " per item)");
   }
 
  private:

@@ -99,7 +99,7 @@ class Base64 {
   /// The next n bytes of the current chunk.
   std::string take(std::size_t n) {
     std::string out;
-    out.reserve(n);
+    out.reserve(std::min<std::size_t>(n, static_cast<std::size_t>(end_ - p_)));  // a header may lie
     while (out.size() < n) {
       if (have_ == 0 && !refill()) fail("base64 data shorter than its header announces");
       const std::size_t k = std::min<std::size_t>(have_, n - out.size());

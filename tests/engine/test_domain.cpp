@@ -147,6 +147,15 @@ TEST_CASE("TetGen .node/.ele files are read; malformed ones name the line") {
   write_file("e.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n");
   write_file("e.ele", "1 4 0\n0 0 1 2 8\n");
   CHECK_THROWS_WITH(read_tetgen(scratch("e.ele")), Contains("e.ele:2: point index 8 is out of range"));
+  // A header announcing far more than the file holds is refused before anything
+  // is allocated for it (the fuzzer's input: 2 GB asked for by a 58-byte file).
+  write_file("f.node", "94913214 3 0 0\n0 0 0 1\n1 0 0 0\n12 0 1 1\n3 0 1 0\n4 1 0 1\n5 ");
+  CHECK_THROWS_WITH(read_tetgen(scratch("f.node")),
+                    Contains("f.node:1: the number of points 94913214 is more than the file holds"));
+  write_file("g.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n");
+  write_file("g.ele", "99999999 4 0\n0 0 1 2 3\n");
+  CHECK_THROWS_WITH(read_tetgen(scratch("g.ele")),
+                    Contains("g.ele:1: the number of tetrahedra 99999999 is more than the file holds"));
 }
 
 TEST_CASE("Medit .mesh files are read; malformed ones name the line") {
@@ -160,6 +169,8 @@ TEST_CASE("Medit .mesh files are read; malformed ones name the line") {
                                      "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n"
                                      "0 1 0 1\n0 0 1 1\nTetrahedra\n1\n1 2 3 9 5\nEnd\n");
   CHECK_THROWS_WITH(read_medit(bad), Contains("b.mesh:11: vertex index 9 is out of range"));
+  const std::string huge = write_file("d.mesh", "MeshVersionFormatted 1\nDimension 3\nVertices\n99999999\n0 0 0 1\n");
+  CHECK_THROWS_WITH(read_medit(huge), Contains("d.mesh:4: the number of vertices 99999999 is more than the file holds"));
   const std::string junk = write_file("c.mesh", "\x01\x02garbage\xff\n");
   CHECK_THROWS_AS(read_medit(junk), InputError);
 }
