@@ -193,7 +193,7 @@ TEST_CASE("Lloyd stays on the Euclidean cells of a uniform anisotropy with --euc
 TEST_CASE("bad input exits with code 2 and one clear line") {
   check_rejected("--domain /tmp/cvtmesh_no_such_file.mesh", "cannot open");
   check_rejected("--domain " + write_file("bad.mesh", "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n"),
-                 "bad.mesh:5: expected a vertex coordinate but the file ended");
+                 "bad.mesh:4: the number of vertices 2 is more than the file holds");
   write_file("inv.node", "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n");
   check_rejected("--domain " + write_file("inv.ele", "1 4 0\n1 1 3 2 4\n"), "tetrahedron 1 is inverted");
   write_file("open.node", "6 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 0 -1 0\n6 0 0 -1\n");
