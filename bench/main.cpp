@@ -54,8 +54,9 @@ int main(int argc, char** argv) {
     sub->add_option("--seeds", args.seeds, "number of seeds (default: the benchmark's)");
     sub->add_option("--p", args.p, "the power p (default: the benchmark's)");
     sub->add_option("--threads", args.threads, "threads (default: the benchmark's)");
-    sub->add_option("--repeats", args.repeats, "timed repetitions, the median is reported")->capture_default_str();
   }
+  for (CLI::App* sub : {core, iso, depths})
+    sub->add_option("--repeats", args.repeats, "timed repetitions, the median is reported")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (args.match_iter < 0 || args.hier_max_iter < -1 || args.hier_lloyd_iter < -1 || args.hier_merge_iter < -1 ||
       args.leaf_seeds < 0) {

@@ -200,7 +200,6 @@ nlohmann::json suite(const std::string& name, const Args& args) {
   // quick: every suite at a size that runs in minutes, one run each.
   Args small = args;
   small.table_repeats = 1;
-  small.repeats = 1;
   nlohmann::json out = {{"benchmark", "quick"}};
   small.seeds = args.seeds > 0 ? args.seeds : 300;
   out["table3"] = run_suite(table3(), small, dir);
