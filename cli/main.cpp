@@ -63,8 +63,8 @@ void print_progress(const Progress& pr, bool terminal) {
 }
 
 struct RunArgs {
-  std::string case_name, domain = "box", field = "iso", normalise = "max", method = "exact", descent = "lbfgs",
-              energy = "lp-cvt", function;
+  std::string case_name, domain = "box", field = "iso", normalise = "max", sampling = "auto", method = "exact",
+              descent = "lbfgs", energy = "lp-cvt", function;
   double sizing = 0;
   int refine_to = 0;
   std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches, dual_out;
@@ -95,8 +95,8 @@ struct RunArgs {
 };
 
 struct EnergyArgs {
-  std::string domain = "box", field = "iso", normalise = "max", method = "exact", seeds_in, gradient_out,
-              energy = "lp-cvt", function;
+  std::string domain = "box", field = "iso", normalise = "max", sampling = "auto", method = "exact", seeds_in,
+              gradient_out, energy = "lp-cvt", function;
   int p = 2, threads = 0;
 };
 
@@ -148,10 +148,14 @@ int run(RunArgs a, const CLI::App& cmd) {
   if (cmd.count("--sizing") && !(a.sizing > 0 && std::isfinite(a.sizing)))
     throw InputError("--sizing must be a positive length (got " + std::to_string(a.sizing) + ")");
   if (ovt && cmd.count("--normalise")) throw InputError("--normalise is the lp-cvt energy's: give --energy lp-cvt");
+  if (ovt && cmd.count("--field-sampling"))
+    throw InputError("--field-sampling is the lp-cvt energy's: give --energy lp-cvt");
   const Normalisation normalisation = parse_normalisation(a.normalise);
+  const FieldSampling sampling = parse_field_sampling(a.sampling);
   const Domain domain = load_domain(a.domain, a.tetgen);
   Field field = make_field(ovt ? "iso" : a.field, domain);
   field.set_normalisation(normalisation);
+  field.set_sampling(sampling);
   const std::optional<ConvexFunction> function =
       ovt ? std::optional<ConvexFunction>(make_convex_function(a.function, domain)) : std::nullopt;
   Options opt;
@@ -233,10 +237,14 @@ int energy(const EnergyArgs& a, const CLI::App& cmd) {
   const bool ovt = ovt_energy(a.energy, a.function);
   if (ovt && cmd.count("--field")) throw InputError("--field is the lp-cvt energy's: the ovt energy follows --function");
   if (ovt && cmd.count("--normalise")) throw InputError("--normalise is the lp-cvt energy's: give --energy lp-cvt");
+  if (ovt && cmd.count("--field-sampling"))
+    throw InputError("--field-sampling is the lp-cvt energy's: give --energy lp-cvt");
   const Normalisation normalisation = parse_normalisation(a.normalise);
+  const FieldSampling sampling = parse_field_sampling(a.sampling);
   const Domain domain = load_domain(a.domain);
   Field field = make_field(ovt ? "iso" : a.field, domain);
   field.set_normalisation(normalisation);
+  field.set_sampling(sampling);
   SolverOptions check;
   check.p = a.p;
   check.validate();
@@ -338,6 +346,11 @@ int main(int argc, char** argv) {
                       "eq. (10)'s ||D P||_p: max (the largest magnitude, smooth, the density as given) | pnorm (the "
                       "induced p-norm as the paper writes it, which modulates the density with the frame's orientation)")
       ->capture_default_str();
+  run_cmd->add_option("--field-sampling", ra.sampling,
+                      "where the energy samples a varying field: tetrahedron (once per tetrahedron of a cell's "
+                      "fan, integrated in closed form) | cubature (at every cubature point) | auto (tetrahedron "
+                      "where the density is uniform and only the anisotropy varies, cubature elsewhere)")
+      ->capture_default_str();
   run_cmd->add_option("--energy", ra.energy,
                       "lp-cvt (cells follow --field) | ovt (Optimal Voronoi Tessellation: power cells follow the "
                       "Hessian of --function)")
@@ -436,6 +449,7 @@ int main(int argc, char** argv) {
   energy_cmd->add_option("--domain", ea.domain, "as for run")->capture_default_str();
   energy_cmd->add_option("--field", ea.field, "as for run")->capture_default_str();
   energy_cmd->add_option("--normalise", ea.normalise, "as for run")->capture_default_str();
+  energy_cmd->add_option("--field-sampling", ea.sampling, "as for run")->capture_default_str();
   energy_cmd->add_option("--p", ea.p, "the power p")->capture_default_str();
   energy_cmd->add_option("--energy", ea.energy, "lp-cvt | ovt (E_OVT of --function)")->capture_default_str();
   energy_cmd->add_option("--function", ea.function, "ovt: the convex function, as for run");

@@ -319,6 +319,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
     Result out = run_pipeline(domain, {Part{&domain, model.get(), options.seeds}}, nullptr, field, &field, with_falloff, options);
     out.report.field = field.name();
     out.report.normalisation = to_string(field.normalisation());
+    out.report.field_sampling = to_string(field.resolved_sampling());
     return out;
   }
   const std::vector<SubDomain> regions = region_parts(domain, options);
@@ -331,6 +332,7 @@ Result mesh(const Domain& domain, const Field& field, const Options& options) {
   Result out = run_pipeline(domain, parts, &regions, field, &field, with_falloff, options);
   out.report.field = field.name();
   out.report.normalisation = to_string(field.normalisation());
+  out.report.field_sampling = to_string(field.resolved_sampling());
   return out;
 }
 

@@ -17,6 +17,7 @@ std::string report_json(const Report& r) {
   j["domain"] = r.domain;
   j["field"] = r.field;
   if (r.energy_model != "ovt") j["normalisation"] = r.normalisation;
+  if (r.energy_model == "lp-cvt") j["field_sampling"] = r.field_sampling;
   j["seeds"] = r.seeds;
   j["cells"] = r.cells;
   j["p"] = r.p;

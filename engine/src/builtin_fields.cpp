@@ -1,6 +1,7 @@
 // The built-in fields named on the command line (make_field): the paper's
 // Tests 1, 2 and 4-5 and BD, with their densities and frames in closed form.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -64,6 +65,21 @@ Field::FrameJet radial_frame_jet(const Vec3& d, const std::array<Vec3, 3>& dd) {
   return f;
 }
 
+Field::FrameJet radial_frame_jet(const Vec3& d) {
+  return radial_frame_jet(d, {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()});
+}
+
+namespace {
+
+// The frame radial about c at a tetrahedron's points, in one call.
+Field::FrameBatch radial_frames(const Vec3& c) {
+  return [c](const Vec3* y, std::size_t n, Field::FrameJet* out) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = radial_frame_jet(y[k] - c);
+  };
+}
+
+}  // namespace
+
 namespace {
 
 // Liu et al. 2009, example 4, extended to 3D (Test 1).
@@ -115,9 +131,6 @@ Mat3 bd_rotation() {
 Field make_builtin_field(const std::string& spec, const Domain& domain) {
   const std::string name = spec.substr(0, spec.find(':'));
   const Vec3 centre = domain.bounding_box().center();
-  auto one = [](const Vec3&) { return 1.0; };
-  auto unit_density = [](const Vec3&) { return DensityJet{1.0, Vec3::Zero()}; };
-  const std::array<Vec3, 3> unit = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
   // rho = 1 and a constant frame: eq. (10) gives a constant M.
   auto constant_field = [&](const std::string& name, const Vec3& mu) {
     return Field::uniform(name, Mat3((mu / mu.maxCoeff()).asDiagonal()));
@@ -127,8 +140,9 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
   if (spec == "constant") return constant_field("constant", Vec3(1, 2, 2));
   if (name == "radial") {
     const Vec3 c = parse_point(spec, centre);
-    return Field::framed("radial", one, unit_density, [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); },
-                         Vec3::Ones());
+    Field f = Field::framed("radial", [c](const Vec3& y) { return radial_frame_jet(y - c); }, Vec3::Ones());
+    f.set_frame_batch(radial_frames(c));
+    return f;
   }
   if (name == "well") {
     // Test 3: a "quadratic" density rising towards a well at c, 1.05 - d^2/L^2
@@ -136,17 +150,20 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
     // radial anisotropy turned towards c.
     const Vec3 c = parse_point(spec, centre);
     const double L2 = std::pow(domain.diagonal() / 2, 2);
-    return Field::framed("well", [c, L2](const Vec3& y) { return 1.05 - (y - c).squaredNorm() / L2; },
-                         [c, L2](const Vec3& y) {
-                           return DensityJet{1.05 - (y - c).squaredNorm() / L2, -2 * (y - c) / L2};
-                         },
-                         [c, unit](const Vec3& y) { return radial_frame_jet(y - c, unit); }, Vec3::Ones());
+    Field f = Field::framed("well", [c, L2](const Vec3& y) { return 1.05 - (y - c).squaredNorm() / L2; },
+                            [c, L2](const Vec3& y) {
+                              return DensityJet{1.05 - (y - c).squaredNorm() / L2, -2 * (y - c) / L2};
+                            },
+                            [c](const Vec3& y) { return radial_frame_jet(y - c); }, Vec3::Ones());
+    f.set_frame_batch(radial_frames(c));
+    return f;
   }
   if (spec == "levy") {
     // Test 1: density on [-1,1]^3 with facets oriented towards the origin.
     Field f = Field::framed("levy", levy_density, levy_density_jet,
-                            [unit](const Vec3& y) { return radial_frame_jet(y, unit); }, Vec3::Ones());
+                            [](const Vec3& y) { return radial_frame_jet(y); }, Vec3::Ones());
     f.set_density_batch(levy_density_jets);
+    f.set_frame_batch(radial_frames(Vec3::Zero()));
     return f;
   }
   if (spec == "periodic" || spec == "periodic-radial") {

@@ -118,6 +118,110 @@ void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, 
   }
 }
 
+// For one component l_k of M (y - x_i) on a fan tetrahedron (x_i, t_1, t_2, t_3),
+// with z_j = l_k(t_j): h_p(z), h_(p-2)(z) and dh_p/dz_j = sum_t z_j^t h_(p-1-t)(z),
+// h_n the complete homogeneous symmetric polynomial (int_T l_k^n = |T| C_n h_n(z)).
+struct Homogeneous {
+  double h = 0, h2 = 0;  // h_p, h_(p-2)
+  double d[3] = {0, 0, 0};
+};
+
+template <int P>
+Homogeneous complete_homogeneous(int p_given, const double z[3], bool derivatives) {
+  const int p = P > 0 ? P : p_given;
+  double h[33];  // h_0..h_p, p <= 32
+  h[0] = 1;
+  for (int n = 1; n <= p; ++n) h[n] = 0;
+  for (int j = 0; j < 3; ++j)
+    for (int n = 1; n <= p; ++n) h[n] += z[j] * h[n - 1];
+  Homogeneous out;
+  out.h = h[p];
+  if (!derivatives) return out;
+  out.h2 = h[p - 2];
+  for (int j = 0; j < 3; ++j) {
+    double d = 0, zt = 1;
+    for (int n = 0; n < p; ++n, zt *= z[j]) d += zt * h[p - 1 - n];
+    out.d[j] = d;
+  }
+  return out;
+}
+
+// A fan tetrahedron's share of a cell's moments about x_i (w_j = t_j - x_i).
+void add_tet_moments(const Vec3 w[3], double vol, bool second, CellSums& sums) {
+  const Vec3 sum_w = w[0] + w[1] + w[2];
+  sums.first_moment += (0.25 * vol) * sum_w;
+  if (!second) return;
+  Mat3 outer = sum_w * sum_w.transpose();
+  outer.noalias() += w[0] * w[0].transpose() + w[1] * w[1].transpose() + w[2] * w[2].transpose();
+  sums.second_moment += (vol / 20) * outer;
+}
+
+// A fan tetrahedron T = (x_i, a, b, d) under the field sampled once, at
+// c = x_i + kappa ((a + b + d) / 3 - x_i), kappa = (p + 3) / (p + 4): the
+// centroid of a weight homogeneous of degree p about the apex, where the
+// integrand's mass lies, so that the first-order error of sampling M there
+// nearly cancels. With M = M(c) each l_k(y) = (M (y - x_i))_k is linear and
+// vanishes at the apex, so with z_j = l_k(t_j), j = 1..3 (as uniform_piece):
+//   E_T = |T| S,  S = C_p sum_k h_p(z_k),  dS/dz_j = C_p sum_t z_j^t h_(p-1-t)(z),
+// and dS/dt_j = M^T dS/dz_j + q dc/dt_j, q_m = sum_j dS/dz_j . (dM/dy_m (t_j - x_i)),
+// dc/dt_j = kappa / 3 (j = 1..3), dc/dx_i = 1 - kappa.
+template <int P>
+void sampled_tet(const FieldJet& jet, int p_given, const Vec3 t[4], double vol, bool gradient, bool second,
+                 CellSums& sums, cell_motion::TetTerms& terms) {
+  const int p = P > 0 ? P : p_given;
+  const Mat3& M = jet.value.M;
+  const double cp = 6.0 / ((p + 1.0) * (p + 2.0) * (p + 3.0));
+  const double cp2 = 6.0 / ((p - 1.0) * p * (p + 1.0));
+  const Vec3 w[3] = {t[1] - t[0], t[2] - t[0], t[3] - t[0]};
+  const Vec3 z[3] = {M * w[0], M * w[1], M * w[2]};
+  double S = 0;
+  Vec3 dz[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  Vec3 hessian_weight;
+  for (int k = 0; k < 3; ++k) {
+    const double zk[3] = {z[0][k], z[1][k], z[2][k]};
+    const Homogeneous hk = complete_homogeneous<P>(p, zk, gradient);
+    S += cp * hk.h;
+    if (!gradient) continue;
+    hessian_weight[k] = p * (p - 1) * cp2 * hk.h2 * vol;
+    for (int j = 0; j < 3; ++j) dz[j][k] = cp * hk.d[j];
+  }
+  CellIntegrals& out = sums.out;
+  out.energy += vol * S;
+  out.volume += vol;
+  out.mass += vol * jet.value.rho;
+  out.moment += (vol * jet.value.rho) * (t[0] + 0.25 * (w[0] + w[1] + w[2]));
+  add_tet_moments(w, vol, second, sums);
+  terms.sum_f = S;
+  if (!gradient) return;
+  for (int k = 0; k < 3; ++k) out.hessian.noalias() += hessian_weight[k] * (M.row(k).transpose() * M.row(k));  // eq. (6)
+  Vec3 q;
+  for (int m = 0; m < 3; ++m) q[m] = dz[0].dot(jet.dM[m] * w[0]) + dz[1].dot(jet.dM[m] * w[1]) + dz[2].dot(jet.dM[m] * w[2]);
+  const double kappa = (p + 3.0) / (p + 4.0);
+  terms.dfdy[0] = (1 - kappa) * q;
+  for (int j = 0; j < 3; ++j) {
+    const Vec3 dS = M.transpose() * dz[j];
+    terms.dfdy[j + 1] = dS + (kappa / 3) * q;
+    terms.dfdy[0] -= dS;
+  }
+}
+
+void sampled_tet(const FieldJet& jet, int p, const Vec3 t[4], double vol, bool gradient, bool second, CellSums& sums,
+                 cell_motion::TetTerms& terms) {
+  switch (p) {
+    case 2: return sampled_tet<2>(jet, p, t, vol, gradient, second, sums, terms);
+    case 4: return sampled_tet<4>(jet, p, t, vol, gradient, second, sums, terms);
+    case 6: return sampled_tet<6>(jet, p, t, vol, gradient, second, sums, terms);
+    case 8: return sampled_tet<8>(jet, p, t, vol, gradient, second, sums, terms);
+    default: return sampled_tet<0>(jet, p, t, vol, gradient, second, sums, terms);
+  }
+}
+
+// Where sampled_tet samples the field.
+Vec3 sample_point(const Vec3 t[4], int p) {
+  const double kappa = (p + 3.0) / (p + 4.0);
+  return t[0] + (kappa / 3) * ((t[1] - t[0]) + (t[2] - t[0]) + (t[3] - t[0]));
+}
+
 // The foot a of x_i on a face's plane, and how dE/da reaches the seeds: on a
 // bisector a = (x_i + x_k) / 2 (da/dx_i = da/dx_k = I / 2); on a fixed plane
 // the projection of x_i (da/dx_i = I - n n^T / |n|^2).
@@ -199,7 +303,6 @@ void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p_give
   }
   CellIntegrals& out = sums.out;
   Vec3 hessian_weight = Vec3::Zero();  // by component k: int p (p - 1) C l_k^(p-2)
-  double h[33];                        // h_0..h_p, p <= 32
   for_each_fan_tet(piece, [&](const int t[3]) {
     const Vec3 &wa = w[t[0]], &wb = w[t[1]], &wc = w[t[2]];
     const Vec3 dvol_a = wb.cross(wc) / 6;  // d|T|/dt_1, as |T| = t_1 . (t_2 x t_3) / 6
@@ -208,30 +311,18 @@ void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p_give
     Vec3 dh[3];
     for (int k = 0; k < 3; ++k) {
       const double zk[3] = {z[t[0]][k], z[t[1]][k], z[t[2]][k]};
-      h[0] = 1;
-      for (int n = 1; n <= p; ++n) h[n] = 0;
-      for (int j = 0; j < 3; ++j)
-        for (int n = 1; n <= p; ++n) h[n] += zk[j] * h[n - 1];
-      sum_f += cp * h[p];
+      const Homogeneous hk = complete_homogeneous<P>(p, zk, gradient);
+      sum_f += cp * hk.h;
       if (!gradient) continue;
-      hessian_weight[k] += p * (p - 1) * cp2 * h[p - 2] * vol;
-      for (int j = 0; j < 3; ++j) {
-        double d = 0, zt = 1;
-        for (int n = 0; n < p; ++n, zt *= zk[j]) d += zt * h[p - 1 - n];
-        dh[j][k] = cp * d;
-      }
+      hessian_weight[k] += p * (p - 1) * cp2 * hk.h2 * vol;
+      for (int j = 0; j < 3; ++j) dh[j][k] = cp * hk.d[j];
     }
-    const Vec3 sum_w = wa + wb + wc;
+    const Vec3 tet_w[3] = {wa, wb, wc};
     out.energy += vol * sum_f;
     out.volume += vol;
     out.mass += vol * field.rho;
-    out.moment += (vol * field.rho) * (xi + 0.25 * sum_w);
-    sums.first_moment += (0.25 * vol) * sum_w;
-    if (second) {
-      Mat3 outer = sum_w * sum_w.transpose();
-      outer.noalias() += wa * wa.transpose() + wb * wb.transpose() + wc * wc.transpose();
-      sums.second_moment += (vol / 20) * outer;
-    }
+    out.moment += (vol * field.rho) * (xi + 0.25 * (wa + wb + wc));
+    add_tet_moments(tet_w, vol, second, sums);
     if (!gradient) return;
     const Vec3 dvol[3] = {dvol_a, wc.cross(wa) / 6, wa.cross(wb) / 6};
     for (int j = 0; j < 3; ++j) {
@@ -294,7 +385,8 @@ LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivative
       p_(p),
       derivatives_(derivatives),
       moments_(moments),
-      volume_rule_(grundmann_moeller(3, p + margin)) {
+      volume_rule_(grundmann_moeller(3, p + margin)),
+      per_tetrahedron_(field.varies() && field.resolved_sampling() == FieldSampling::Tetrahedron) {
   if (p < 2 || p % 2) throw InputError("the power p must be even and >= 2");
   if (!field.varies() && p == 2) {
     const Mat3 M = field.sample(Vec3::Zero(), p).M;
@@ -330,9 +422,28 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
   const bool isotropic = field_.isotropic();
   thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
   thread_local VertexFaces faces;
+  thread_local std::vector<Vec3> at;      // per tetrahedron: each fan tetrahedron's sample point
+  thread_local std::vector<FieldJet> jet;  // and the field there
   for (const ConvexCell& piece : pieces) {
     if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
     Vec3 own = Vec3::Zero();  // the apex's and the feet's share of dE_i/dx_i
+    if (per_tetrahedron_) {  // the piece's sample points first, for the field's batches
+      at.clear();
+      for (int face = 0; face < piece.face_count(); ++face) {
+        const int* loop = piece.face_begin(face);
+        const int n = piece.face_size(face);
+        const Vec3 a = foot(piece, face, seeds, i);
+        for (int k = 0; k < n; ++k) {
+          const Vec3 t[4] = {xi, a, piece.vertex(loop[k]), piece.vertex(loop[k + 1 == n ? 0 : k + 1])};
+          at.push_back(sample_point(t, p_));
+        }
+      }
+      jet.resize(at.size());
+      if (gradient) field_.jets(at.data(), at.size(), p_, jet.data());
+      else
+        for (std::size_t k = 0; k < at.size(); ++k) jet[k].value = field_.sample(at[k], p_);
+    }
+    std::size_t tet_index = 0;
     // Tets (c, a, b, d): c = x_i, a the foot of x_i on a face's plane, (b, d)
     // each edge of that face. Apex and feet move continuously with the seeds,
     // so the cubature's E^h changes continuously when the cell's
@@ -347,7 +458,8 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
         const Vec3 t[4] = {xi, a, piece.vertex(ib), piece.vertex(id)};
         const double vol = tet_volume(t[0], t[1], t[2], t[3]);
         cell_motion::TetTerms terms;
-        if (isotropic) cubature_tet_isotropic(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
+        if (per_tetrahedron_) sampled_tet(jet[tet_index++], p_, t, vol, gradient, second, sums, terms);
+        else if (isotropic) cubature_tet_isotropic(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
         else cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
         if (gradient) cell_motion::add_tet_terms(t, vol, terms, own, dEda, dEdv[ib], dEdv[id]);
       }

@@ -1,5 +1,6 @@
 #include "cvtmesh/engine/field.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -58,6 +59,7 @@ Field Field::isotropic(std::string name, Scalar rho, DensityWithGradient density
 }
 
 Field Field::density_field(std::string name) const {
+  if (density_uniform()) return uniform(std::move(name), Mat3::Identity());
   Field f = isotropic(std::move(name), rho_, density_jet_);
   f.density_batch_ = density_batch_;
   f.length_scale_ = length_scale_;
@@ -170,11 +172,28 @@ FieldSample Field::evaluate(const Vec3& y, int p) const {
   return s;
 }
 
-FieldJet Field::framed_jet(const Vec3& y, const DensityJet& d, int p) const {
+Field Field::framed(std::string name, FrameWithDerivatives frame, const Vec3& mu) {
+  Field f = framed(
+      std::move(name), [](const Vec3&) { return 1.0; }, [](const Vec3&) { return DensityJet{}; }, std::move(frame), mu);
+  f.density_batch_ = [](const Vec3*, std::size_t n, DensityJet* out) { std::fill(out, out + n, DensityJet{}); };
+  f.unit_density_ = true;
+  return f;
+}
+
+FieldSampling Field::resolved_sampling() const {
+  if (sampling_ != FieldSampling::Automatic) return sampling_;
+  return density_uniform() ? FieldSampling::Tetrahedron : FieldSampling::Cubature;
+}
+
+void Field::set_frame_batch(FrameBatch batch) {
+  if (!frame_jet_) throw InputError("field '" + name_ + "': only a framed field takes a frame batch");
+  frame_batch_ = std::move(batch);
+}
+
+FieldJet Field::framed_jet(const Vec3& y, const DensityJet& d, const FrameJet& f, int p) const {
   // M = s D P / N, s = rho^(1/p), N = ||D P||: dM = (ds D P + s D dP) / N - M dN / N,
   // ds = s grad(rho) / (p rho); dN = 0 for max mu, else its envelope derivative.
   FieldJet j;
-  const FrameJet f = frame_jet_(y);
   j.value.rho = d.rho;
   const Mat3 DP = constant_mu_.asDiagonal() * f.P;
   double norm = constant_mu_.maxCoeff();
@@ -194,18 +213,23 @@ FieldJet Field::framed_jet(const Vec3& y, const DensityJet& d, int p) const {
 }
 
 void Field::jets(const Vec3* y, std::size_t n, int p, FieldJet* out) const {
-  if (!frame_jet_ || !density_batch_) {
+  if (!frame_jet_ || (!density_batch_ && !frame_batch_)) {
     for (std::size_t k = 0; k < n; ++k) out[k] = jet(y[k], p);
     return;
   }
   thread_local std::vector<DensityJet> density;
+  thread_local std::vector<FrameJet> frame;
   density.resize(n);
+  frame.resize(n);
   density_jets(y, n, density.data(), true);
-  for (std::size_t k = 0; k < n; ++k) out[k] = framed_jet(y[k], density[k], p);
+  if (frame_batch_) frame_batch_(y, n, frame.data());
+  else
+    for (std::size_t k = 0; k < n; ++k) frame[k] = frame_jet_(y[k]);
+  for (std::size_t k = 0; k < n; ++k) out[k] = framed_jet(y[k], density[k], frame[k], p);
 }
 
 FieldJet Field::jet(const Vec3& y, int p) const {
-  if (frame_jet_) return framed_jet(y, density_jet(y), p);
+  if (frame_jet_) return framed_jet(y, density_jet(y), frame_jet_(y), p);
   FieldJet j;
   if (uniform_) {
     j.value = constant_;
@@ -253,6 +277,22 @@ Normalisation parse_normalisation(const std::string& name) {
 }
 
 const char* to_string(Normalisation n) { return n == Normalisation::InducedNorm ? "pnorm" : "max"; }
+
+FieldSampling parse_field_sampling(const std::string& name) {
+  if (name == "auto") return FieldSampling::Automatic;
+  if (name == "cubature") return FieldSampling::Cubature;
+  if (name == "tetrahedron") return FieldSampling::Tetrahedron;
+  throw InputError("unknown field sampling '" + name + "' (expected auto, cubature or tetrahedron)");
+}
+
+const char* to_string(FieldSampling s) {
+  switch (s) {
+    case FieldSampling::Automatic: return "auto";
+    case FieldSampling::Cubature: return "cubature";
+    case FieldSampling::Tetrahedron: return "tetrahedron";
+  }
+  return "unknown";
+}
 
 double seed_density(const Field& field, const Vec3& y, int p) {
   return std::pow(std::abs(field.sample(y, p).M.determinant()), static_cast<double>(p) / (p + 3));

@@ -59,12 +59,14 @@ void check_run(const Result& r, const Domain& d) {
 // before, +0.27% after 15 iterations), then the line search's first trial
 // step taken from the previous decrease instead of the full step (steps no
 // longer than the overshooting full ones: after 15 iterations the box is
-// +0.5% from 4.4406614849197102e-06, the torus +0.06% from 0.00014606442008440658).
+// +0.5% from 4.4406614849197102e-06, the torus +0.06% from 0.00014606442008440658),
+// then the radial field (uniform density) sampled once per fan tetrahedron
+// instead of at every cubature point (the torus -0.013% from 0.0001461518870552182).
 // Tolerance 1e-6 relative: the pipeline is deterministic (fixed seed, sums in
 // seed order), so only a change of compiler or of floating-point environment
 // may move it, and such a change should be looked at.
 constexpr double REGRESSION_BOX_ENERGY = 4.4617721823683411e-06;
-constexpr double REGRESSION_TORUS_ENERGY = 0.0001461518870552182;
+constexpr double REGRESSION_TORUS_ENERGY = 0.00014613342102466896;
 
 // Runs the stored case and compares its final energy with the stored value.
 void check_regression(const std::string& domain, const std::string& field, double stored) {
@@ -85,8 +87,9 @@ TEST_CASE("regression: torus, radial anisotropy, p = 4, N = 500") {
 
 TEST_CASE("the same input gives the same mesh for 1 and 2 threads") {
   const Domain box = make_cube_grid(4);
-  // levy varies; constant runs Lloyd in its metric, on the mapped VOI.
-  for (const char* spec : {"levy", "constant"}) {
+  // levy varies (by cubature), radial too (sampled by the tetrahedron);
+  // constant runs Lloyd in its metric, on the mapped VOI.
+  for (const char* spec : {"levy", "radial", "constant"}) {
     INFO(spec);
     const Field field = make_field(spec, box);
     const auto [one, two] = test::run_on_one_and_two_threads(box, field, short_run());

@@ -111,9 +111,32 @@ TEST_CASE("the induced p-norm of eq. (10) by --normalise pnorm, equal to the def
   CHECK(slurp(report).find("\"normalisation\": \"pnorm\"") != std::string::npos);
 }
 
+TEST_CASE("--field-sampling: the radial field by the tetrahedron at the default, by cubature on request") {
+  const std::string seeds = write_file("fs_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
+  auto energy_of = [&](const std::string& args) {
+    const Outcome o = run("energy --domain cube20 --p 4 --seeds-in " + seeds + " " + args);
+    REQUIRE(o.code == 0);
+    return std::stod(o.out.substr(o.out.rfind(' ') + 1));
+  };
+  // radial's density is uniform: auto takes the tetrahedron; periodic's is not.
+  CHECK(energy_of("--field radial") == energy_of("--field radial --field-sampling tetrahedron"));
+  CHECK(energy_of("--field radial") != energy_of("--field radial --field-sampling cubature"));
+  CHECK(energy_of("--field periodic") == energy_of("--field periodic --field-sampling cubature"));
+  const Outcome bad = run("energy --domain cube20 --field radial --p 4 --field-sampling point --seeds-in " + seeds);
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("field sampling 'point'") != std::string::npos);
+  CHECK(run("energy --energy ovt --function g1 --field-sampling cubature --seeds-in " + seeds).code == 2);
+  const std::string report = scratch("fs.json");
+  const Outcome o = run("run --quiet --domain box --field radial --p 4 --seeds 200 --max-iter 5 --out \"\" --report " + report);
+  REQUIRE(o.code == 0);
+  CHECK(slurp(report).find("\"field_sampling\": \"tetrahedron\"") != std::string::npos);
+}
+
 TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu") {
   const std::string seeds = write_file("ll_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
-  const Outcome exact = run("energy --domain cube20 --field radial --p 4 --seeds-in " + seeds);
+  // The continuous energy by cubature: four seeds make cells as large as the
+  // field's variation, where one sample per tetrahedron is coarse.
+  const Outcome exact = run("energy --domain cube20 --field radial --p 4 --field-sampling cubature --seeds-in " + seeds);
   const Outcome ll = run("energy --domain cube20 --field radial --p 4 --method levy-liu --seeds-in " + seeds);
   REQUIRE(exact.code == 0);
   REQUIRE(ll.code == 0);

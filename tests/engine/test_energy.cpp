@@ -153,12 +153,64 @@ TEST_CASE("the gradient is that of the computed energy for every built-in field 
   for (const NamedDomain& d : gradient_domains()) {
     const Region region = Region::voi(d.domain);
     for (const char* spec : {"iso", "constant", "radial", "well", "levy", "cylinder", "periodic", "periodic-radial"}) {
-      const Field field = make_field(spec, d.domain);
+      Field field = make_field(spec, d.domain);
       const std::vector<Vec3> seeds = sample_seeds(d.domain, field, 150, 23);
       INFO("domain " << d.name);
-      for (int p : {2, 4}) check_gradient_of(region, LpEnergy(field, p), seeds, 37, std::string(spec) + ", p = " + std::to_string(p));
+      for (FieldSampling s : {FieldSampling::Cubature, FieldSampling::Tetrahedron}) {
+        field.set_sampling(s);
+        INFO("sampling " << to_string(s));
+        for (int p : {2, 4}) check_gradient_of(region, LpEnergy(field, p), seeds, 37, std::string(spec) + ", p = " + std::to_string(p));
+      }
     }
   }
+}
+
+TEST_CASE("a field sampled by the tetrahedron: exact where M does not vary, near the cubature where it does") {
+  const Domain box = make_box(Box{Vec3(0, 0, 0), Vec3(1, 1, 1)}, 200);
+  const Region region = Region::voi(box);
+  // A frame that does not vary, given as a varying field: the closed form
+  // over the fan's tetrahedra must be the uniform field's energy and gradient.
+  const Mat3 R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  Field rotated = Field::framed(
+      "rotated",
+      [R](const Vec3&) {
+        Field::FrameJet f;
+        f.P = R;
+        for (Mat3& d : f.dP) d.setZero();
+        return f;
+      },
+      Vec3(1, 2, 2));
+  REQUIRE(rotated.varies());
+  REQUIRE(rotated.resolved_sampling() == FieldSampling::Tetrahedron);
+  const Field uniform = Field::uniform("rotated", Mat3(Vec3(0.5, 1, 1).asDiagonal()) * R);
+  const std::vector<Vec3> seeds = sample_seeds(box, uniform, 300, 5);
+  for (int p : {2, 4, 6}) {
+    const Evaluation a = evaluate(region, LpEnergy(rotated, p), seeds);
+    const Evaluation b = evaluate(region, LpEnergy(uniform, p), seeds);
+    CHECK(a.energy == Approx(b.energy).epsilon(1e-12));
+    double worst = 0, largest = 0;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      worst = std::max(worst, (a.gradient[i] - b.gradient[i]).norm());
+      largest = std::max(largest, b.gradient[i].norm());
+    }
+    CHECK(worst <= 1e-10 * largest);
+  }
+  // The radial frame varies: sampling it once per tetrahedron differs from the
+  // cubature by an error of the order of the frame's variation across a
+  // tetrahedron squared, so the gap closes as the cells shrink.
+  Field radial = make_field("radial", box);
+  std::vector<double> gap;
+  for (int n : {1000, 8000}) {
+    const std::vector<Vec3> s = sample_seeds(box, radial, n, 11);
+    radial.set_sampling(FieldSampling::Tetrahedron);
+    const double by_tet = evaluate(region, LpEnergy(radial, 4), s).energy;
+    radial.set_sampling(FieldSampling::Cubature);
+    const double by_cubature = evaluate(region, LpEnergy(radial, 4), s).energy;
+    gap.push_back(std::abs(by_tet - by_cubature) / by_cubature);
+  }
+  INFO("relative gap at 1,000 and 8,000 seeds: " << gap[0] << ", " << gap[1]);
+  CHECK(gap[1] < 0.5 * gap[0]);
+  CHECK(gap[1] < 3e-4);
 }
 
 TEST_CASE("the gradient is that of the computed energy with eq. (10)'s induced p-norm") {
@@ -198,6 +250,10 @@ TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
       const std::vector<Vec3> seeds = optimise(sample_seeds(d.domain, field, 120, 29), region, field, opt).seeds;
       INFO("domain " << d.name);
       check_gradient_of(region, LpEnergy(field, 4), seeds, 29, std::string(spec) + ", p = 4");
+      Field other = field;  // and the other sampling than the field's default
+      other.set_sampling(field.resolved_sampling() == FieldSampling::Cubature ? FieldSampling::Tetrahedron
+                                                                              : FieldSampling::Cubature);
+      check_gradient_of(region, LpEnergy(other, 4), seeds, 29, std::string(spec) + " (" + to_string(other.sampling()) + "), p = 4");
     }
   }
 }

@@ -171,7 +171,10 @@ TEST_CASE("seeds held by small balls come to rest against them: the descent conv
   // Before this was called convergence, both cases ended line_search_failed
   // (after 1 and 3 iterations).
   const Domain cube = make_cube_grid(3);
-  const Field field = make_field("radial", cube);
+  Field field = make_field("radial", cube);
+  // By cubature, as when the case was found: sampled by the tetrahedron the
+  // energy test fires first at 3e-3, and the rest against the balls is untested.
+  field.set_sampling(FieldSampling::Cubature);
   const Region region = Region::voi(cube);
   const LpEnergy energy(field, 4);
   for (const double fraction : {1e-2, 3e-3}) {

@@ -178,7 +178,11 @@ TEST_CASE("a time limit ends either method with status time_limit and a valid me
 
 TEST_CASE("both methods report progress, and stop when the callback says so") {
   const Domain box = load_domain("box");
-  const Field field = make_field("radial", box);
+  Field field = make_field("radial", box);
+  // By cubature: sampled by the tetrahedron, one leaf of this tree ends
+  // line_search_failed next to the frame's singular line (README, known
+  // limits), and the run's status is not what this test is about.
+  field.set_sampling(FieldSampling::Cubature);
   Options opt;
   opt.seeds = 600;
   opt.hierarchical.leaf_seeds = 100;

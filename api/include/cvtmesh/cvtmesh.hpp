@@ -149,6 +149,7 @@ struct Report {
   std::string energy_model = "lp-cvt";  ///< lp-cvt, levy-liu or ovt
   std::string domain, field;            ///< field: the Lp field's name, or ovt's convex function
   std::string normalisation = "max";    ///< eq. (10)'s normalisation of the Lp field (to_string(Normalisation))
+  std::string field_sampling = "cubature";  ///< where the Lp energy sampled the field (Field::resolved_sampling)
   int seeds = 0, cells = 0, p = 2, threads = 0;
   double energy = 0;
   double domain_volume = 0, cells_volume = 0;

@@ -8,7 +8,14 @@
 //   E_i^h = sum_T |T| sum_q w_q f_i(y_q),  y_q = sum_j l_qj v_j(T),  f_i(y) = ||M(y)(y - x_i)||_p^p.
 //
 // A uniform M is integrated exactly instead, over the fan of tetrahedra
-// (x_i, a triangle of a face), from closed-form moments.
+// (x_i, a triangle of a face), from closed-form moments. A field sampled by
+// the tetrahedron (FieldSampling, field.hpp) is taken as uniform on each of the
+// cubature's tetrahedra T, equal to M(c_T) at the point c_T where a weight of
+// degree p about the apex has its centroid, and T is integrated in closed form:
+//
+//   E_i^h = sum_T |T| C_p sum_k h_p(l_k(t_1), l_k(t_2), l_k(t_3)),  l(y) = M(c_T)(y - x_i),
+//
+// whose gradient adds the motion of c_T with T's vertices (dM/dy at c_T).
 //
 // The gradient is that of E^h itself, so that the line search sees the
 // derivative of the number it minimises. The cell's vertices v are
@@ -61,6 +68,7 @@ class LpEnergy : public CellEnergy {
   Derivatives derivatives_;
   Moments moments_;
   SimplexRule volume_rule_;
+  bool per_tetrahedron_;  ///< the field sampled once per fan tetrahedron (Field::resolved_sampling)
   double isotropic_scale_ = 0;  ///< s where M^T M = s I everywhere and p = 2, else 0
 };
 

@@ -24,6 +24,13 @@ namespace cvtmesh {
 /// The ||D P||_p of eq. (10).
 enum class Normalisation { MaxMagnitude, InducedNorm };
 
+/// Where the Lp energy samples a varying field (energy.hpp): at the cubature
+/// points of each fan tetrahedron of a cell, or once per fan tetrahedron, which
+/// is then integrated in closed form. Automatic takes the tetrahedron where
+/// the density is uniform and only the anisotropy varies (the error is then
+/// that of the frame's variation across a tetrahedron), cubature elsewhere.
+enum class FieldSampling { Automatic, Cubature, Tetrahedron };
+
 /// The field at a point for a given power p.
 struct FieldSample {
   double rho = 1;           ///< density
@@ -63,6 +70,9 @@ class Field {
   /// whose evaluation vectorises across points (sines of a whole tetrahedron's
   /// cubature points in one call).
   using DensityBatch = std::function<void(const Vec3* y, std::size_t n, DensityJet* out)>;
+  /// The frame and its derivatives at n points at once (out[k] at y[k]):
+  /// one call per tetrahedron's cubature points instead of one per point.
+  using FrameBatch = std::function<void(const Vec3* y, std::size_t n, FrameJet* out)>;
 
   /// eq. (10) from a density, a frame (rows: orthonormal axes) and magnitudes.
   Field(std::string name, Scalar rho, Frame frame, Magnitudes mu);
@@ -72,6 +82,8 @@ class Field {
   /// The same with rho's value and gradient from one call (`rho` alone serves samples without derivatives).
   static Field framed(std::string name, Scalar rho, DensityWithGradient density, FrameWithDerivatives frame,
                       const Vec3& mu);
+  /// The same with rho = 1: only the anisotropy varies.
+  static Field framed(std::string name, FrameWithDerivatives frame, const Vec3& mu);
   /// A user matrix field M(y, p) directly, with the density used for sampling and Lloyd.
   Field(std::string name, Scalar rho, Matrix M);
   /// rho = 1 and a constant M everywhere.
@@ -85,6 +97,9 @@ class Field {
   /// agree with the density's value and gradient): the cubature's points of
   /// a tetrahedron go through it, where the density is needed with its gradient.
   void set_density_batch(DensityBatch batch) { density_batch_ = std::move(batch); }
+  /// The frame's jets at many points by one call of `batch` (it must agree
+  /// with the frame a framed field was given); InputError for other fields.
+  void set_frame_batch(FrameBatch batch);
   /// The isotropic field of this one's density, M = rho^(1/p) I (what Lloyd
   /// minimises), with the same density evaluators and length scale.
   Field density_field(std::string name) const;
@@ -103,6 +118,8 @@ class Field {
   bool varies() const { return !uniform_; }
   /// Whether M = rho^(1/p) I (built by isotropic()).
   bool isotropic() const { return isotropic_; }
+  /// Whether rho = 1 everywhere (uniform fields, and framed ones built without a density).
+  bool density_uniform() const { return uniform_ || unit_density_; }
   /// rho(y), checked as sample's.
   double density(const Vec3& y) const;
   /// rho(y) and its gradient, checked (the gradient by central differences
@@ -116,6 +133,11 @@ class Field {
   /// (uniform and matrix fields are used as given).
   void set_normalisation(Normalisation n) { normalisation_ = n; }
   Normalisation normalisation() const { return normalisation_; }
+  /// Where the Lp energy samples this field (see FieldSampling).
+  void set_sampling(FieldSampling s) { sampling_ = s; }
+  FieldSampling sampling() const { return sampling_; }
+  /// sampling() with Automatic resolved: Tetrahedron or Cubature.
+  FieldSampling resolved_sampling() const;
   /// The length over which the field varies (the step of jet's differences); make_field
   /// sets the domain's diagonal, and a field built by hand should be given one.
   double length_scale() const { return length_scale_; }
@@ -130,14 +152,17 @@ class Field {
   DensityWithGradient density_jet_;
   DensityBatch density_batch_;
   FrameWithDerivatives frame_jet_;
+  FrameBatch frame_batch_;
   Vec3 constant_mu_ = Vec3::Ones();
   bool uniform_ = false;
   bool isotropic_ = false;
+  bool unit_density_ = false;
   FieldSample constant_;
   double length_scale_ = 1;
   Normalisation normalisation_ = Normalisation::MaxMagnitude;
+  FieldSampling sampling_ = FieldSampling::Automatic;
   FieldSample evaluate(const Vec3& y, int p) const;
-  FieldJet framed_jet(const Vec3& y, const DensityJet& d, int p) const;
+  FieldJet framed_jet(const Vec3& y, const DensityJet& d, const FrameJet& f, int p) const;
   double difference_step(const Vec3& y) const;
   [[noreturn]] void reject(const Vec3& y, const std::string& what) const;
   void check(const FieldSample& s, const Vec3& y) const;
@@ -147,6 +172,8 @@ class Field {
 /// whose second is orthogonal to z, and its derivatives where d moves by
 /// dd[m] as y_m does.
 Field::FrameJet radial_frame_jet(const Vec3& d, const std::array<Vec3, 3>& dd);
+/// The same for dd the axes (d = y - c): radial_frame_jet(y - c, {x, y, z}) to the bit.
+Field::FrameJet radial_frame_jet(const Vec3& d);
 
 /// A built-in field by spec: iso, constant, radial[:cx,cy,cz], levy, cylinder,
 /// periodic, periodic-radial. `domain` supplies the default centre (its bounding-box centre).
@@ -155,6 +182,9 @@ Field make_field(const std::string& spec, const Domain& domain);
 /// "max" or "pnorm" (InputError otherwise).
 Normalisation parse_normalisation(const std::string& name);
 const char* to_string(Normalisation n);
+/// "auto", "cubature" or "tetrahedron" (InputError otherwise).
+FieldSampling parse_field_sampling(const std::string& name);
+const char* to_string(FieldSampling s);
 
 /// The density of seeds at the optimum of the Lp energy, up to a constant:
 /// a cell of volume v at y costs about |det M(y)|^(p/3) v^(1+p/3), and
