@@ -6,13 +6,14 @@
 // wall and CPU seconds and its peak RSS (wait4's rusage) are its own; its
 // report gives iterations, evaluations, energy, statistics and status. The
 // final seeds of every method are then evaluated by `cvtmesh energy` in the
-// continuous Lp-CVT energy, the one common measure (the Levy-Liu method
-// minimises its own piecewise constant energy).
+// continuous Lp-CVT energy, by cubature, the one common measure (the Levy-Liu
+// method minimises its own piecewise constant energy, and a field sampled once
+// per tetrahedron gives an energy near, not equal to, the continuous one).
 //
 // At equal energy: E* is the lowest continuous energy among the methods; a
 // method's time is when it first came within 0.5% of E*: from its history for
-// the methods that optimise in the VOI (the Levy-Liu history scaled by the
-// ratio of its final continuous to its own energy), its whole time for the
+// the methods that optimise in the VOI (each history scaled by the ratio of
+// the method's final continuous to its own energy), its whole time for the
 // hierarchical one if its result is within the bound, none otherwise.
 #include <algorithm>
 #include <cmath>
@@ -70,9 +71,11 @@ nlohmann::json measure(const cli::Case& c, int seeds, const Runner& r, int repea
   }
   nlohmann::json rep;
   std::ifstream(report) >> rep;
-  // The continuous Lp-CVT energy of the final seeds, whatever the method minimised.
+  // The continuous Lp-CVT energy of the final seeds, whatever the method minimised
+  // (by cubature, whatever sampling the run used).
   const Process e = spawn({cvtmesh_program(), "energy", "--domain", c.domain, "--field", c.field, "--p",
-                           std::to_string(c.p), "--threads", std::to_string(threads), "--seeds-in", points.string()},
+                           std::to_string(c.p), "--field-sampling", "cubature", "--threads", std::to_string(threads),
+                           "--seeds-in", points.string()},
                           dir / (stem + ".energy"));
   const double energy_lp = std::stod(e.out.substr(e.out.rfind(' ') + 1));
   nlohmann::json j = {{"method", r.method},
