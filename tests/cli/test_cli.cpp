@@ -111,7 +111,7 @@ TEST_CASE("the induced p-norm of eq. (10) by --normalise pnorm, equal to the def
   CHECK(slurp(report).find("\"normalisation\": \"pnorm\"") != std::string::npos);
 }
 
-TEST_CASE("--field-sampling: the radial field by the tetrahedron at the default, by cubature on request") {
+TEST_CASE("field sampling: the radial field by the tetrahedron at the default, by cubature on request") {
   const std::string seeds = write_file("fs_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
   auto energy_of = [&](const std::string& args) {
     const Outcome o = run("energy --domain cube20 --p 4 --seeds-in " + seeds + " " + args);
