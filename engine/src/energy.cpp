@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "cell_motion.hpp"
 #include "cvtmesh/engine/metric_lloyd.hpp"
@@ -118,6 +119,19 @@ void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, 
   }
 }
 
+// f(P) with P an std::integral_constant: p itself for the cases' powers 2,
+// 4, 6 and 8 (the loops over n unroll), 0 (p read at run time) for any other.
+template <class F>
+void with_power(int p, F&& f) {
+  switch (p) {
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 6: return f(std::integral_constant<int, 6>{});
+    case 8: return f(std::integral_constant<int, 8>{});
+    default: return f(std::integral_constant<int, 0>{});
+  }
+}
+
 // For one component l_k of M (y - x_i) on a fan tetrahedron (x_i, t_1, t_2, t_3),
 // with z_j = l_k(t_j): h_p(z), h_(p-2)(z) and dh_p/dz_j = sum_t z_j^t h_(p-1-t)(z),
 // h_n the complete homogeneous symmetric polynomial (int_T l_k^n = |T| C_n h_n(z)).
@@ -207,13 +221,7 @@ void sampled_tet(const FieldJet& jet, int p_given, const Vec3 t[4], double vol, 
 
 void sampled_tet(const FieldJet& jet, int p, const Vec3 t[4], double vol, bool gradient, bool second, CellSums& sums,
                  cell_motion::TetTerms& terms) {
-  switch (p) {
-    case 2: return sampled_tet<2>(jet, p, t, vol, gradient, second, sums, terms);
-    case 4: return sampled_tet<4>(jet, p, t, vol, gradient, second, sums, terms);
-    case 6: return sampled_tet<6>(jet, p, t, vol, gradient, second, sums, terms);
-    case 8: return sampled_tet<8>(jet, p, t, vol, gradient, second, sums, terms);
-    default: return sampled_tet<0>(jet, p, t, vol, gradient, second, sums, terms);
-  }
+  with_power(p, [&](auto P) { sampled_tet<decltype(P)::value>(jet, p, t, vol, gradient, second, sums, terms); });
 }
 
 // Where sampled_tet samples the field.
@@ -338,16 +346,9 @@ void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p_give
   }
 }
 
-// The cases' powers with their loops unrolled, any other p as given.
 void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p, const Vec3& xi, bool gradient,
                    bool second, CellSums& sums, std::vector<Vec3>& dEdv) {
-  switch (p) {
-    case 2: return uniform_piece<2>(piece, field, p, xi, gradient, second, sums, dEdv);
-    case 4: return uniform_piece<4>(piece, field, p, xi, gradient, second, sums, dEdv);
-    case 6: return uniform_piece<6>(piece, field, p, xi, gradient, second, sums, dEdv);
-    case 8: return uniform_piece<8>(piece, field, p, xi, gradient, second, sums, dEdv);
-    default: return uniform_piece<0>(piece, field, p, xi, gradient, second, sums, dEdv);
-  }
+  with_power(p, [&](auto P) { uniform_piece<decltype(P)::value>(piece, field, p, xi, gradient, second, sums, dEdv); });
 }
 
 // The cell's centroid, and its covariance with Moments::Second, from the moments about x_i.
