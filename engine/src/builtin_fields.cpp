@@ -78,10 +78,6 @@ Field::FrameBatch radial_frames(const Vec3& c) {
   };
 }
 
-}  // namespace
-
-namespace {
-
 // Liu et al. 2009, example 4, extended to 3D (Test 1).
 double levy_density(const Vec3& y) {
   const double s = std::sin(M_PI * y.x()) * std::sin(M_PI * y.y()) * std::sin(M_PI * y.z());
