@@ -119,6 +119,30 @@ bool ovt_energy(const std::string& energy, const std::string& function) {
   return energy == "ovt";
 }
 
+// The Lp field's options (--field, --normalise, --field-sampling): refused
+// with the ovt energy, else parsed before anything is loaded.
+struct LpFieldOptions {
+  Normalisation normalisation;
+  FieldSampling sampling;
+};
+
+LpFieldOptions lp_field_options(bool ovt, const std::string& normalise, const std::string& sampling,
+                                const CLI::App& cmd) {
+  if (ovt && cmd.count("--field")) throw InputError("--field is the lp-cvt energy's: the ovt energy follows --function");
+  if (ovt && cmd.count("--normalise")) throw InputError("--normalise is the lp-cvt energy's: give --energy lp-cvt");
+  if (ovt && cmd.count("--field-sampling"))
+    throw InputError("--field-sampling is the lp-cvt energy's: give --energy lp-cvt");
+  return {parse_normalisation(normalise), parse_field_sampling(sampling)};
+}
+
+// The field of --field with those options (iso, unused, under the ovt energy).
+Field lp_field(bool ovt, const std::string& spec, const LpFieldOptions& o, const Domain& domain) {
+  Field field = make_field(ovt ? "iso" : spec, domain);
+  field.set_normalisation(o.normalisation);
+  field.set_sampling(o.sampling);
+  return field;
+}
+
 void write_text(const std::string& path, const std::string& text) {
   AtomicFile f(path);
   f.stream() << text;
@@ -143,19 +167,12 @@ int run(RunArgs a, const CLI::App& cmd) {
   check_writable(a.dual_out, "--dual-out");
   if (!a.dual_out.empty() && a.energy != "ovt") throw InputError("--dual-out is the ovt energy's: give --energy ovt");
   const bool ovt = ovt_energy(a.energy, a.function);
-  if (ovt && cmd.count("--field")) throw InputError("--field is the lp-cvt energy's: the ovt energy follows --function");
+  const LpFieldOptions lp = lp_field_options(ovt, a.normalise, a.sampling, cmd);
   if (!ovt && cmd.count("--sizing")) throw InputError("--sizing is the ovt energy's: give --energy ovt");
   if (cmd.count("--sizing") && !(a.sizing > 0 && std::isfinite(a.sizing)))
     throw InputError("--sizing must be a positive length (got " + std::to_string(a.sizing) + ")");
-  if (ovt && cmd.count("--normalise")) throw InputError("--normalise is the lp-cvt energy's: give --energy lp-cvt");
-  if (ovt && cmd.count("--field-sampling"))
-    throw InputError("--field-sampling is the lp-cvt energy's: give --energy lp-cvt");
-  const Normalisation normalisation = parse_normalisation(a.normalise);
-  const FieldSampling sampling = parse_field_sampling(a.sampling);
   const Domain domain = load_domain(a.domain, a.tetgen);
-  Field field = make_field(ovt ? "iso" : a.field, domain);
-  field.set_normalisation(normalisation);
-  field.set_sampling(sampling);
+  Field field = lp_field(ovt, a.field, lp, domain);
   const std::optional<ConvexFunction> function =
       ovt ? std::optional<ConvexFunction>(make_convex_function(a.function, domain)) : std::nullopt;
   Options opt;
@@ -235,16 +252,9 @@ int run(RunArgs a, const CLI::App& cmd) {
 
 int energy(const EnergyArgs& a, const CLI::App& cmd) {
   const bool ovt = ovt_energy(a.energy, a.function);
-  if (ovt && cmd.count("--field")) throw InputError("--field is the lp-cvt energy's: the ovt energy follows --function");
-  if (ovt && cmd.count("--normalise")) throw InputError("--normalise is the lp-cvt energy's: give --energy lp-cvt");
-  if (ovt && cmd.count("--field-sampling"))
-    throw InputError("--field-sampling is the lp-cvt energy's: give --energy lp-cvt");
-  const Normalisation normalisation = parse_normalisation(a.normalise);
-  const FieldSampling sampling = parse_field_sampling(a.sampling);
+  const LpFieldOptions lp = lp_field_options(ovt, a.normalise, a.sampling, cmd);
   const Domain domain = load_domain(a.domain);
-  Field field = make_field(ovt ? "iso" : a.field, domain);
-  field.set_normalisation(normalisation);
-  field.set_sampling(sampling);
+  Field field = lp_field(ovt, a.field, lp, domain);
   SolverOptions check;
   check.p = a.p;
   check.validate();
