@@ -17,6 +17,7 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/rvd.cpp
   src/vertex_faces.cpp
   src/energy.cpp
+  src/fan_tetrahedron.cpp
   src/levy_liu.cpp
   src/convex_function.cpp
   src/ovt.cpp
