@@ -10,6 +10,7 @@
 
 #include "cvtmesh/engine/convex_cell.hpp"
 #include "cvtmesh/engine/delaunay.hpp"
+#include "cvtmesh/engine/tolerances.hpp"
 #include "cvtmesh/engine/vertex_faces.hpp"
 
 namespace cvtmesh::cell_motion {
@@ -41,29 +42,91 @@ inline bool defining_faces(const ConvexCell& piece, const int* faces, int n, int
   return true;
 }
 
+// Where more than three faces meet at a vertex (a degenerate vertex: seeds on
+// a common sphere whose Voronoi vertices the clipping merged, or a Voronoi
+// vertex on a wall), no three of their planes say how the vertex moves for
+// every face. Perturbed, it splits into vertices of three planes each, and to
+// first order each face's polygon moves its corner along its lines with the
+// two faces next to it in its loop. So the share of dE/dv that each face's
+// fan tetrahedra give such a vertex is kept apart, and carried through the
+// corner's own three planes (add_vertex_terms).
+class CornerShares {
+ public:
+  /// For a piece whose faces through each vertex are `faces`.
+  void reset(const VertexFaces& faces, int vertex_count) {
+    faces_ = &faces;
+    first_.clear();
+    share_.clear();
+    for (int v = 0; v < vertex_count; ++v)  // (a full list may have lost faces)
+      if (faces.count(v) > 3 && faces.count(v) < VertexFaces::kMaxFaces) {
+        if (first_.empty()) first_.assign(vertex_count, -1);
+        first_[v] = static_cast<int>(share_.size());
+        share_.resize(share_.size() + faces.count(v), Vec3::Zero());
+      }
+  }
+  bool degenerate(int v) const { return !first_.empty() && first_[v] >= 0; }
+  /// Adds face's share d of dE/dv (ignored unless v is degenerate).
+  void add(int face, int v, const Vec3& d) {
+    if (!degenerate(v)) return;
+    const int* f = faces_->of(v);
+    for (int q = 0; q < faces_->count(v); ++q)
+      if (f[q] == face) share_[first_[v] + q] += d;
+  }
+  /// The share of the q-th face through degenerate vertex v.
+  const Vec3& share(int v, int q) const { return share_[first_[v] + q]; }
+
+ private:
+  const VertexFaces* faces_ = nullptr;
+  std::vector<int> first_;  // by vertex: its first share, -1 unless degenerate
+  std::vector<Vec3> share_;
+};
+
+// The planes of face f's corner at vertex v: f and the faces across the two
+// edges of f's loop at v. False if an edge has no other face, or if the three
+// planes do not meet in a point (two of them parallel, as where a bisector
+// lies in a VOI tetrahedron's face).
+inline bool corner_faces(const ConvexCell& piece, const VertexFaces& faces, int f, int v, int out[3]) {
+  const int* loop = piece.face_begin(f);
+  const int n = piece.face_size(f);
+  const int k = static_cast<int>(std::find(loop, loop + n, v) - loop);
+  if (k == n) return false;
+  auto across = [&](int u) {  // the face other than f through u and v
+    for (const int* g = faces.of(v); g != faces.of(v) + faces.count(v); ++g)
+      if (*g != f && std::find(faces.of(u), faces.of(u) + faces.count(u), *g) != faces.of(u) + faces.count(u))
+        return *g;
+    return -1;
+  };
+  out[0] = f;
+  out[1] = across(loop[(k + n - 1) % n]);
+  out[2] = across(loop[(k + 1) % n]);
+  if (out[1] < 0 || out[2] < 0 || out[1] == out[2]) return false;
+  const Vec3 &n0 = piece.face_plane(out[0]).n, &n1 = piece.face_plane(out[1]).n, &n2 = piece.face_plane(out[2]).n;
+  return std::abs(n0.dot(n1.cross(n2))) > tol::corner_planes_rel * n0.norm() * n1.norm() * n2.norm();
+}
+
 // The vertex terms: dE/dv (dEdv, by vertex of the piece) carried to the seeds.
 // Vertex v solves phi_r(v) = n_r . v - d_r = 0 for its three planes, so
 // dv = -A^-1 dphi (A's rows the n_r) and dE = -lambda . dphi with
 // lambda = A^-T dE/dv. motion(face, v, dphi_i, dphi_k) gives, for a bisector
 // face against seed k, the derivatives of phi(v) at fixed v in x_i and x_k.
-// own gets dE_i/dx_i, cross dE_i/dx_k.
+// own gets dE_i/dx_i, cross dE_i/dx_k. At a degenerate vertex each face's
+// share (shares) goes through its corner's planes.
 template <class Motion>
-void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, const std::vector<Vec3>& dEdv,
-                      const Neighbours& neighbours, Vec3& own, Vec3* cross, Motion&& motion) {
-  for (int v = 0; v < piece.vertex_count(); ++v) {
-    int plane[3];
-    if (!defining_faces(piece, faces.of(v), faces.count(v), plane)) continue;
+void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, const CornerShares& shares, int i,
+                      const std::vector<Vec3>& dEdv, const Neighbours& neighbours, Vec3& own, Vec3* cross,
+                      Motion&& motion) {
+  auto carry = [&](int v, const int plane[3], const Vec3& dE) {
     bool moves = false;
     for (int r = 0; r < 3; ++r) moves |= piece.face_tag(plane[r]).kind() == PlaneKind::Bisector;
-    if (!moves) continue;
+    if (!moves) return;
     // A^T lambda = dE/dv, i.e. sum_r lambda_r n_r = dE/dv; by Cramer's rule
     // lambda_r = (n_{r+1} x n_{r+2}) . dE/dv / (n_0 . (n_1 x n_2)).
     const Vec3 &n0 = piece.face_plane(plane[0]).n, &n1 = piece.face_plane(plane[1]).n,
                &n2 = piece.face_plane(plane[2]).n;
     const Vec3 c0 = n1.cross(n2), c1 = n2.cross(n0), c2 = n0.cross(n1);
     const double det = n0.dot(c0);
-    if (!(std::abs(det) > 0)) continue;
-    const Vec3 lambda = Vec3(c0.dot(dEdv[v]), c1.dot(dEdv[v]), c2.dot(dEdv[v])) / det;
+    if (!(std::abs(det) > 0)) return;
+    const Vec3 lambda = Vec3(c0.dot(dE), c1.dot(dE), c2.dot(dE)) / det;
     for (int r = 0; r < 3; ++r) {
       const PlaneTag tag = piece.face_tag(plane[r]);
       if (tag.kind() != PlaneKind::Bisector) continue;
@@ -73,6 +136,21 @@ void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, 
       const int slot = neighbour_slot(neighbours, i, static_cast<int>(tag.id()));
       if (cross && slot >= 0) cross[slot] -= lambda[r] * dphi_k;
     }
+  };
+  for (int v = 0; v < piece.vertex_count(); ++v) {
+    int plane[3];
+    if (shares.degenerate(v)) {
+      bool each = true;  // every face's corner has its own three planes
+      for (int q = 0; q < faces.count(v) && each; ++q) each = corner_faces(piece, faces, faces.of(v)[q], v, plane);
+      if (each) {
+        for (int q = 0; q < faces.count(v); ++q) {
+          corner_faces(piece, faces, faces.of(v)[q], v, plane);
+          carry(v, plane, shares.share(v, q));
+        }
+        continue;
+      }
+    }
+    if (defining_faces(piece, faces.of(v), faces.count(v), plane)) carry(v, plane, dEdv[v]);
   }
 }
 
@@ -96,15 +174,19 @@ inline void volume_gradient(const Vec3 t[4], Vec3 dv[3]) {
 }
 
 // dE_T/dt_j of the fan tetrahedron (x_i, a, b, d) of volume vol from its
-// terms: x_i's share to own, the foot's to dEda, the edge's ends' to dEdb, dEdd.
-inline void add_tet_terms(const Vec3 t[4], double vol, const TetTerms& terms, Vec3& own, Vec3& dEda, Vec3& dEdb,
-                          Vec3& dEdd) {
+// terms, (b, d) an edge of `face`: x_i's share to own, the foot's to dEda, the
+// edge's ends' to dEdv[ib], dEdv[id] (and to shares at degenerate vertices).
+inline void add_tet_terms(const Vec3 t[4], double vol, const TetTerms& terms, int face, Vec3& own, Vec3& dEda, int ib,
+                          int id, std::vector<Vec3>& dEdv, CornerShares& shares) {
   Vec3 dv[3];
   volume_gradient(t, dv);
   own += vol * terms.dfdy[0] - terms.sum_f * (dv[0] + dv[1] + dv[2]);
   dEda += vol * terms.dfdy[1] + terms.sum_f * dv[0];
-  dEdb += vol * terms.dfdy[2] + terms.sum_f * dv[1];
-  dEdd += vol * terms.dfdy[3] + terms.sum_f * dv[2];
+  const Vec3 dEdb = vol * terms.dfdy[2] + terms.sum_f * dv[1], dEdd = vol * terms.dfdy[3] + terms.sum_f * dv[2];
+  dEdv[ib] += dEdb;
+  dEdv[id] += dEdd;
+  shares.add(face, ib, dEdb);
+  shares.add(face, id, dEdd);
 }
 
 }  // namespace cvtmesh::cell_motion

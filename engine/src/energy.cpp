@@ -41,9 +41,10 @@ void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, 
 
 // How a Voronoi bisector moves: phi(y) = (x_k - x_i) . y - (|x_k|^2 - |x_i|^2) / 2
 // (bisector()), so dphi/dx_i = x_i - y and dphi/dx_k = y - x_k.
-void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, const std::vector<Vec3>& seeds,
-                      const std::vector<Vec3>& dEdv, const Neighbours& neighbours, Vec3& own, Vec3* cross) {
-  cell_motion::add_vertex_terms(piece, faces, i, dEdv, neighbours, own, cross,
+void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, const cell_motion::CornerShares& shares, int i,
+                      const std::vector<Vec3>& seeds, const std::vector<Vec3>& dEdv, const Neighbours& neighbours,
+                      Vec3& own, Vec3* cross) {
+  cell_motion::add_vertex_terms(piece, faces, shares, i, dEdv, neighbours, own, cross,
                                 [&](int face, const Vec3& y, Vec3& dphi_i, Vec3& dphi_k) {
                                   dphi_i = seeds[i] - y;
                                   dphi_k = y - seeds[piece.face_tag(face).id()];
@@ -53,14 +54,14 @@ void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, int i, 
 // The tetrahedra (x_i, v_0, v_k, v_(k+1)) of each face's fan from x_i. A
 // uniform field is integrated exactly, so any decomposition gives the same
 // E_i, continuous in the seeds; this one has the fewest tetrahedra.
-// tet(v): v the piece's vertices t_1..t_3 of the tetrahedron (t_0 = x_i).
+// tet(face, v): v the piece's vertices t_1..t_3 of the tetrahedron (t_0 = x_i).
 template <class Tet>
 void for_each_fan_tet(const ConvexCell& piece, Tet&& tet) {
   for (int face = 0; face < piece.face_count(); ++face) {
     const int* loop = piece.face_begin(face);
     for (int k = 1; k + 1 < piece.face_size(face); ++k) {
       const int v[3] = {loop[0], loop[k], loop[k + 1]};
-      tet(v);
+      tet(face, v);
     }
   }
 }
@@ -76,9 +77,10 @@ void for_each_fan_tet(const ConvexCell& piece, Tet&& tet) {
 // uniform, moving x_i with every vertex leaves E unchanged, so the explicit
 // dE/dx_i is minus the sum of the dEdv. Adds the Hessian block of eq. (6).
 // P > 0 fixes p at compile time (the loops over n unroll), P = 0 reads p.
+// shares (with the gradient) gets each face's share at degenerate vertices.
 template <int P>
 void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p_given, const Vec3& xi, bool gradient,
-                   bool second, CellSums& sums, std::vector<Vec3>& dEdv) {
+                   bool second, CellSums& sums, std::vector<Vec3>& dEdv, cell_motion::CornerShares* shares) {
   const int p = P > 0 ? P : p_given;
   const Mat3& M = field.M;
   const double cp = 6.0 / ((p + 1.0) * (p + 2.0) * (p + 3.0));
@@ -97,7 +99,7 @@ void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p_give
   }
   CellIntegrals& out = sums.out;
   Vec3 hessian_weight = Vec3::Zero();  // by component k: int p (p - 1) C l_k^(p-2)
-  for_each_fan_tet(piece, [&](const int t[3]) {
+  for_each_fan_tet(piece, [&](int face, const int t[3]) {
     const Vec3 &wa = w[t[0]], &wb = w[t[1]], &wc = w[t[2]];
     const Vec3 dvol_a = wb.cross(wc) / 6;  // d|T|/dt_1, as |T| = t_1 . (t_2 x t_3) / 6
     const double vol = wa.dot(dvol_a);
@@ -122,6 +124,7 @@ void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p_give
     for (int j = 0; j < 3; ++j) {
       dz[t[j]] += vol * dh[j];
       dEdv[t[j]] += sum_f * dvol[j];
+      if (shares->degenerate(t[j])) shares->add(face, t[j], M.transpose() * (vol * dh[j]) + sum_f * dvol[j]);
     }
   });
   if (!gradient) return;
@@ -133,8 +136,10 @@ void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p_give
 }
 
 void uniform_piece(const ConvexCell& piece, const FieldSample& field, int p, const Vec3& xi, bool gradient,
-                   bool second, CellSums& sums, std::vector<Vec3>& dEdv) {
-  with_power(p, [&](auto P) { uniform_piece<decltype(P)::value>(piece, field, p, xi, gradient, second, sums, dEdv); });
+                   bool second, CellSums& sums, std::vector<Vec3>& dEdv, cell_motion::CornerShares* shares) {
+  with_power(p, [&](auto P) {
+    uniform_piece<decltype(P)::value>(piece, field, p, xi, gradient, second, sums, dEdv, shares);
+  });
 }
 
 // The cell's centroid, and its covariance with Moments::Second, from the moments about x_i.
@@ -156,12 +161,15 @@ void add_uniform_pieces(CellSums& sums, int i, const std::vector<Vec3>& seeds, c
                         Vec3* cross) {
   thread_local std::vector<Vec3> dEdv;  // dE_i / dv by vertex of the piece
   thread_local VertexFaces faces;
+  thread_local cell_motion::CornerShares shares;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const ConvexCell& piece = pieces[k];
-    uniform_piece(piece, sample_of(k), p, seeds[i], gradient, second, sums, dEdv);
-    if (!gradient) continue;
-    faces.build(piece);
-    add_vertex_terms(piece, faces, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
+    if (gradient) {
+      faces.build(piece);
+      shares.reset(faces, piece.vertex_count());
+    }
+    uniform_piece(piece, sample_of(k), p, seeds[i], gradient, second, sums, dEdv, &shares);
+    if (gradient) add_vertex_terms(piece, faces, shares, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
   }
 }
 
@@ -196,7 +204,7 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
     // f = s |y - x_i|^2 is continuous across bisectors, so the facet terms of
     // Proposition 1 cancel in the sum: dE/dx_i = 2 s int (x_i - y), eq. (3).
     thread_local std::vector<Vec3> unused;
-    for (const ConvexCell& piece : pieces) uniform_piece(piece, at_seed, p_, xi, false, second, sums, unused);
+    for (const ConvexCell& piece : pieces) uniform_piece(piece, at_seed, p_, xi, false, second, sums, unused, nullptr);
     sums.out.gradient = -2 * isotropic_scale_ * sums.first_moment;
     sums.out.hessian = 2 * isotropic_scale_ * sums.out.volume * Mat3::Identity();  // eq. (6)
     return finish(sums, xi, second);
@@ -209,10 +217,15 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
   const bool isotropic = field_.isotropic();
   thread_local std::vector<Vec3> dEdv;  // dE_i^h / dv by vertex of the piece
   thread_local VertexFaces faces;
+  thread_local cell_motion::CornerShares shares;
   thread_local std::vector<Vec3> at;      // per tetrahedron: each fan tetrahedron's sample point
   thread_local std::vector<FieldJet> jet;  // and the field there
   for (const ConvexCell& piece : pieces) {
-    if (gradient) dEdv.assign(piece.vertex_count(), Vec3::Zero());
+    if (gradient) {
+      dEdv.assign(piece.vertex_count(), Vec3::Zero());
+      faces.build(piece);
+      shares.reset(faces, piece.vertex_count());
+    }
     Vec3 own = Vec3::Zero();  // the apex's and the feet's share of dE_i/dx_i
     if (per_tetrahedron_) {  // the piece's sample points first, for the field's batches
       at.clear();
@@ -248,13 +261,12 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
         if (per_tetrahedron_) sampled_tet(jet[tet_index++], p_, t, vol, gradient, second, sums, terms);
         else if (isotropic) cubature_tet_isotropic(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
         else cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
-        if (gradient) cell_motion::add_tet_terms(t, vol, terms, own, dEda, dEdv[ib], dEdv[id]);
+        if (gradient) cell_motion::add_tet_terms(t, vol, terms, face, own, dEda, ib, id, dEdv, shares);
       }
       if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);
     }
     if (!gradient) continue;
-    faces.build(piece);
-    add_vertex_terms(piece, faces, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
+    add_vertex_terms(piece, faces, shares, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
     sums.out.gradient += own;
   }
   return finish(sums, xi, second);

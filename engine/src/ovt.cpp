@@ -103,9 +103,12 @@ class OvtEnergy : public CellEnergy {
     thread_local std::vector<PowerFace> faces;
     thread_local std::vector<Vec3> dEdv;
     thread_local VertexFaces vertex_faces;
+    thread_local cell_motion::CornerShares shares;
     for (const ConvexCell& piece : pieces) {
       if (motion) {
         dEdv.assign(piece.vertex_count(), Vec3::Zero());
+        vertex_faces.build(piece);
+        shares.reset(vertex_faces, piece.vertex_count());
         faces.resize(piece.face_count());
         for (int face = 0; face < piece.face_count(); ++face) {
           PowerFace& pf = faces[face];
@@ -147,7 +150,7 @@ class OvtEnergy : public CellEnergy {
             terms.sum_f += rule_.weight[q] * rho * phi;
             for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule_.weight[q] * l[j]) * dFdy;
           }
-          if (motion) cell_motion::add_tet_terms(t, vol, terms, own, dEda, dEdv[ib], dEdv[id]);
+          if (motion) cell_motion::add_tet_terms(t, vol, terms, face, own, dEda, ib, id, dEdv, shares);
         }
         if (!motion) continue;
         const PowerFace& pf = faces[face];
@@ -159,8 +162,7 @@ class OvtEnergy : public CellEnergy {
         }
       }
       if (!motion) continue;
-      vertex_faces.build(piece);
-      cell_motion::add_vertex_terms(piece, vertex_faces, i, dEdv, neighbours, own, cross,
+      cell_motion::add_vertex_terms(piece, vertex_faces, shares, i, dEdv, neighbours, own, cross,
                                     [&](int face, const Vec3& y, Vec3& dphi_i, Vec3& dphi_k) {
                                       dphi_i = -0.5 * (Hi * (y - xi));
                                       dphi_k = 0.5 * (faces[face].Hk * (y - seeds[faces[face].k]));

@@ -10,10 +10,12 @@
 
 #include "cvtmesh/engine/energy.hpp"
 #include "cvtmesh/engine/evaluation.hpp"
+#include "cvtmesh/engine/levy_liu.hpp"
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 #include "cvtmesh/engine/sampling.hpp"
 #include "cvtmesh/engine/solver.hpp"
+#include "cvtmesh/engine/vertex_faces.hpp"
 #include "support/gradient_check.hpp"
 #include "support/linear_field.hpp"
 
@@ -256,6 +258,48 @@ TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
       check_gradient_of(region, LpEnergy(other, 4), seeds, 29, std::string(spec) + " (" + to_string(other.sampling()) + "), p = 4");
     }
   }
+}
+
+TEST_CASE("the gradient holds at a vertex where four faces of a cell meet (five seeds on a sphere)") {
+  // Five seeds on a sphere about c with no other seed inside it share the
+  // Voronoi vertex c: the circumcentres of their Delaunay tetrahedra coincide,
+  // the clipping merges them, and in three of the cells four faces meet at c.
+  // Perturbed, that vertex splits; each face moves its corner along its
+  // lines with its neighbours in its loop (cell_motion.hpp). An energy
+  // integrated exactly is differentiable there (the cells move continuously),
+  // so its central differences must agree; the cubature's is not quite (its
+  // error differs on the two sides of the split), so it is left out here.
+  const Box box{Vec3(0, 0, 0), Vec3(1, 1, 1)};
+  const Domain cube = make_box(box, 200);
+  const Vec3 c(0.47, 0.52, 0.49);
+  const double r = 0.15;
+  std::vector<Vec3> seeds;
+  for (Vec3 u : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(-0.6, -0.8, 0), Vec3(0, -0.6, -0.8)})
+    seeds.push_back(c + r * u.normalized());
+  for (const Vec3& y : sample_seeds(box, make_field("iso", cube), 80, 11))
+    if ((y - c).norm() > 1.3 * r) seeds.push_back(y);
+  const Region region = Region::of_box(box);
+  {  // the configuration is the degenerate one
+    const RestrictedDiagram rvd(region, seeds);
+    std::vector<ConvexCell> pieces;
+    int degenerate = 0;
+    for (int i = 0; i < 5; ++i) {
+      rvd.cell(i, pieces);
+      REQUIRE(pieces.size() == 1);
+      VertexFaces faces;
+      faces.build(pieces[0]);
+      for (int v = 0; v < pieces[0].vertex_count(); ++v)
+        if (faces.count(v) > 3 && (pieces[0].vertex(v) - c).norm() < 1e-12) ++degenerate;
+    }
+    REQUIRE(degenerate >= 1);
+  }
+  for (const char* spec : {"constant", "iso"}) {
+    const Field field = make_field(spec, cube);
+    for (int p : {2, 4}) check_gradient_of(region, LpEnergy(field, p), seeds, 1, std::string(spec) + ", p = " + std::to_string(p));
+  }
+  const Field radial = make_field("radial", cube);  // Levy and Liu's pieces are uniform too
+  const LevyLiuModel levy_liu(radial, cube);
+  check_gradient_of(Region::voi(cube), *levy_liu.at(4, Derivatives::Gradient), seeds, 1, "levy-liu, p = 4");
 }
 
 TEST_CASE("the cubature energy does not depend on the order of the clips") {

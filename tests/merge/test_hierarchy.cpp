@@ -158,6 +158,26 @@ TEST_CASE("hierarchical: leaves and merges stop by the convergence tests and are
   CHECK(json.find("\"merge_status\"") != std::string::npos);
 }
 
+TEST_CASE("a radial field's leaves converge where their seeds come to lie on a common sphere") {
+  // One leaf of this run (its box's edge on the frame's singular line) was
+  // once driven to five seeds on a sphere to 4e-11, where the clipping merged
+  // their Voronoi vertices and the vertex terms moved the merged vertex by
+  // three of its four planes: the gradient was off by more than itself and the
+  // line search failed. Each face's corner now moves by its own planes.
+  const Domain box = load_domain("box");
+  const Field field = make_field("radial", box);
+  Options opt;
+  opt.method = Method::Hierarchical;
+  opt.seeds = 600;
+  opt.hierarchical.leaf_seeds = 100;
+  opt.hierarchical.depth = 4;
+  opt.solver.p = 4;
+  const Result r = mesh(box, field, opt);
+  CHECK(r.report.valid);
+  CHECK(r.report.status == Termination::Converged);
+  for (const auto& [status, n] : r.report.leaf_status) CHECK(status == "converged");
+}
+
 TEST_CASE("a time limit ends either method with status time_limit and a valid mesh") {
   const Domain box = load_domain("box");
   const Field field = make_field("radial", box);

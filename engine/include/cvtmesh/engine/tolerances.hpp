@@ -14,6 +14,11 @@ constexpr double clip_rel = 1e-12;
 /// of the largest coordinate), so that both ways give a cell the same vertices.
 constexpr double dual_vertex_rel = 1e-9;
 
+/// Three planes whose unit normals span a parallelepiped of less than this
+/// volume are taken for not meeting in a point: a degenerate vertex's corner
+/// (cell_motion.hpp) on them is not moved by them.
+constexpr double corner_planes_rel = 1e-9;
+
 /// Boundary triangles closer than this fraction of the domain diagonal to a
 /// Voronoi cell are treated as touching it (the cell is clipped by the VOI).
 constexpr double touch_rel = 1e-10;
