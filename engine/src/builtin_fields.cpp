@@ -71,6 +71,27 @@ Field::FrameJet radial_frame_jet(const Vec3& d) {
 
 namespace {
 
+// Test 2's frame, rows (z, e_r, e_t): e_r = (x, y, 0) / d, e_t = z x e_r, d
+// the distance to the z axis, with de_r = (I - e_r e_r^T) dy_h / d (dy_h the
+// horizontal part) and de_t = z x de_r. The identity on the axis.
+Field::FrameJet cylinder_frame_jet(const Vec3& y) {
+  Field::FrameJet f;
+  const double d = std::sqrt(y.x() * y.x() + y.y() * y.y());
+  f.P = Mat3::Identity();
+  for (Mat3& m : f.dP) m.setZero();
+  if (d < 1e-12) return f;
+  const Vec3 er(y.x() / d, y.y() / d, 0);
+  f.P.row(0) = Vec3::UnitZ();
+  f.P.row(1) = er;
+  f.P.row(2) = Vec3::UnitZ().cross(er);
+  for (int m = 0; m < 2; ++m) {
+    const Vec3 der = (Vec3::Unit(m) - er * er[m]) / d;
+    f.dP[m].row(1) = der;
+    f.dP[m].row(2) = Vec3::UnitZ().cross(der);
+  }
+  return f;
+}
+
 // The frame radial about c at a tetrahedron's points, in one call.
 Field::FrameBatch radial_frames(const Vec3& c) {
   return [c](const Vec3* y, std::size_t n, Field::FrameJet* out) {
@@ -204,27 +225,25 @@ Field make_builtin_field(const std::string& spec, const Domain& domain) {
   if (spec == "cylinder") {
     // Test 2: axis z; d = distance to it. mu_1 = 1 along the axis,
     // mu_2 = mu_3 = 1 - d/2 in [1/2, 1] (radial and tangential), rho = 1/(0.05 + d^2).
-    auto dist = [](const Vec3& y) { return std::hypot(y.x(), y.y()); };
-    return Field("cylinder",
-                 [=](const Vec3& y) {
-                   const double d = dist(y);
-                   return 1.0 / (0.05 + d * d);
-                 },
-                 [=](const Vec3& y) {
-                   const double d = dist(y);
-                   Mat3 P = Mat3::Identity();
-                   if (d > 1e-12) {
-                     const Vec3 er(y.x() / d, y.y() / d, 0);
-                     P.row(0) = Vec3::UnitZ();
-                     P.row(1) = er;
-                     P.row(2) = Vec3::UnitZ().cross(er);
-                   }
-                   return P;
-                 },
-                 [=](const Vec3& y) -> Vec3 {
-                   const double m = 1.0 - 0.5 * std::min(dist(y), 1.0);
-                   return Vec3(1, m, m);
-                 });
+    auto rho = [](const Vec3& y) { return 1.0 / (0.05 + y.x() * y.x() + y.y() * y.y()); };
+    auto rho_jet = [](const Vec3& y) {
+      const double r = 1.0 / (0.05 + y.x() * y.x() + y.y() * y.y());
+      return DensityJet{r, -2 * r * r * Vec3(y.x(), y.y(), 0)};
+    };
+    return Field::framed("cylinder", rho, rho_jet, cylinder_frame_jet, [](const Vec3& y) {
+      // Clamped at d = 1 (the drilled sphere's equator), where dmu jumps: the
+      // side d < 1 is taken there.
+      const double d = std::sqrt(y.x() * y.x() + y.y() * y.y());
+      Field::MagnitudesJet mu;
+      if (d < 1) {
+        mu.mu = Vec3(1, 1 - 0.5 * d, 1 - 0.5 * d);
+        if (d > 0)
+          for (int m = 0; m < 2; ++m) mu.dmu[m] = Vec3(0, -0.5 * y[m] / d, -0.5 * y[m] / d);
+      } else {
+        mu.mu = Vec3(1, 0.5, 0.5);
+      }
+      return mu;
+    });
   }
   throw InputError("unknown field '" + spec +
                    "' (expected iso, constant, radial[:cx,cy,cz], well[:cx,cy,cz], levy, cylinder, periodic, periodic-radial)");

@@ -82,6 +82,14 @@ Field Field::framed(std::string name, Scalar rho, DensityWithGradient density, F
   return f;
 }
 
+Field Field::framed(std::string name, Scalar rho, DensityWithGradient density, FrameWithDerivatives frame,
+                    MagnitudesWithDerivatives mu) {
+  Field f = framed(std::move(name), std::move(rho), std::move(density), std::move(frame), Vec3::Ones());
+  f.mu_ = [mu](const Vec3& y) { return mu(y).mu; };
+  f.mu_jet_ = std::move(mu);
+  return f;
+}
+
 void Field::set_length_scale(double length) {
   if (!(length > 0) || !std::isfinite(length))
     throw InputError("field '" + name_ + "': the length scale must be positive and finite");
@@ -191,24 +199,30 @@ void Field::set_frame_batch(FrameBatch batch) {
 }
 
 FieldJet Field::framed_jet(const Vec3& y, const DensityJet& d, const FrameJet& f, int p) const {
-  // M = s D P / N, s = rho^(1/p), N = ||D P||: dM = (ds D P + s D dP) / N - M dN / N,
-  // ds = s grad(rho) / (p rho); dN = 0 for max mu, else its envelope derivative.
+  // M = s D P / N, s = rho^(1/p), N = ||D P||: dM = (ds D P + s d(D P)) / N - M dN / N,
+  // ds = s grad(rho) / (p rho), d(D P) = dD P + D dP; dN = dmu of the largest
+  // magnitude for max mu, else the induced norm's envelope derivative.
   FieldJet j;
   j.value.rho = d.rho;
-  const Mat3 DP = constant_mu_.asDiagonal() * f.P;
-  double norm = constant_mu_.maxCoeff();
-  std::array<double, 3> dnorm{0, 0, 0};
+  MagnitudesJet mu;  // dmu = 0 unless the magnitudes vary
+  if (mu_jet_) mu = mu_jet_(y);
+  else mu.mu = constant_mu_;
+  const Mat3 DP = mu.mu.asDiagonal() * f.P;
+  std::array<Mat3, 3> dDP;
+  for (int m = 0; m < 3; ++m) dDP[m] = mu.mu.asDiagonal() * f.dP[m] + mu.dmu[m].asDiagonal() * f.P;
+  int largest = 0;
+  double norm = mu.mu.maxCoeff(&largest);
+  std::array<double, 3> dnorm{mu.dmu[0][largest], mu.dmu[1][largest], mu.dmu[2][largest]};
   if (normalisation_ == Normalisation::InducedNorm) {
     const InducedNorm n = induced_norm(DP, p);
     norm = n.value;
-    for (int m = 0; m < 3; ++m) dnorm[m] = induced_norm_derivative(DP, n, constant_mu_.asDiagonal() * f.dP[m], p);
+    for (int m = 0; m < 3; ++m) dnorm[m] = induced_norm_derivative(DP, n, dDP[m], p);
   }
   const double scale = root(j.value.rho, p) / norm;
   j.value.M = scale * DP;
   check(j.value, y);
   for (int m = 0; m < 3; ++m)
-    j.dM[m] = scale * constant_mu_.asDiagonal() * f.dP[m] +
-              j.value.M * (d.gradient[m] / (p * j.value.rho) - dnorm[m] / norm);
+    j.dM[m] = scale * dDP[m] + j.value.M * (d.gradient[m] / (p * j.value.rho) - dnorm[m] / norm);
   return j;
 }
 

@@ -240,10 +240,6 @@ TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
   for (const NamedDomain& d : gradient_domains()) {
     const Region region = Region::voi(d.domain);
     for (const char* spec : {"radial", "cylinder", "periodic"}) {
-      // The cylinder field's magnitudes are clamped at d = 1 from the axis, on
-      // the drilled sphere's equator: there dM/dy jumps, and jet()'s central
-      // differences straddle the kink (known limit, README).
-      if (std::string(d.name) == "sphere-hole" && std::string(spec) == "cylinder") continue;
       const Field field = make_field(spec, d.domain);
       SolverOptions opt;
       opt.p = 4;

@@ -63,6 +63,12 @@ class Field {
     std::array<Mat3, 3> dP;
   };
   using FrameWithDerivatives = std::function<FrameJet(const Vec3&)>;
+  /// Magnitudes mu(y) and their derivatives dmu[m] = dmu/dy_m.
+  struct MagnitudesJet {
+    Vec3 mu = Vec3::Ones();
+    std::array<Vec3, 3> dmu{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  };
+  using MagnitudesWithDerivatives = std::function<MagnitudesJet(const Vec3&)>;
   /// rho and its gradient in one call, for densities whose value and
   /// derivatives share their costly parts (a sine and its cosine).
   using DensityWithGradient = std::function<DensityJet(const Vec3&)>;
@@ -82,6 +88,9 @@ class Field {
   /// The same with rho's value and gradient from one call (`rho` alone serves samples without derivatives).
   static Field framed(std::string name, Scalar rho, DensityWithGradient density, FrameWithDerivatives frame,
                       const Vec3& mu);
+  /// The same with magnitudes that vary, given with their derivatives.
+  static Field framed(std::string name, Scalar rho, DensityWithGradient density, FrameWithDerivatives frame,
+                      MagnitudesWithDerivatives mu);
   /// The same with rho = 1: only the anisotropy varies.
   static Field framed(std::string name, FrameWithDerivatives frame, const Vec3& mu);
   /// A user matrix field M(y, p) directly, with the density used for sampling and Lloyd.
@@ -153,6 +162,7 @@ class Field {
   DensityBatch density_batch_;
   FrameWithDerivatives frame_jet_;
   FrameBatch frame_batch_;
+  MagnitudesWithDerivatives mu_jet_;  // a framed field's varying magnitudes, else constant_mu_
   Vec3 constant_mu_ = Vec3::Ones();
   bool uniform_ = false;
   bool isotropic_ = false;
