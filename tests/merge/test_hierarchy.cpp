@@ -19,14 +19,21 @@ using namespace cvtmesh;
 
 namespace {
 
-// A small hierarchical run: N seeds, leaves of about leaf seeds, few iterations.
-Options hierarchical(int seeds, int leaf, int depth, int p) {
+// A hierarchical run at the solver's defaults (its convergence tests, not
+// caps, end each stage): N seeds, leaves of about leaf seeds.
+Options hierarchical_at_defaults(int seeds, int leaf, int depth, int p) {
   Options opt;
   opt.method = Method::Hierarchical;
   opt.seeds = seeds;
   opt.hierarchical.leaf_seeds = leaf;
   opt.hierarchical.depth = depth;
   opt.solver.p = p;
+  return opt;
+}
+
+// The same with few iterations.
+Options hierarchical(int seeds, int leaf, int depth, int p) {
+  Options opt = hierarchical_at_defaults(seeds, leaf, depth, p);
   opt.solver.max_iterations = 8;
   opt.solver.lloyd_iterations = 5;
   opt.hierarchical.merge.max_iterations = 8;
@@ -136,13 +143,7 @@ TEST_CASE("a VOI that fills its bounding box gets exactly N seeds: none dropped,
 TEST_CASE("hierarchical: leaves and merges stop by the convergence tests and are counted by status") {
   const Domain box = load_domain("box");
   const Field field = make_field("constant", box);
-  Options opt;
-  opt.method = Method::Hierarchical;
-  opt.seeds = 400;
-  opt.hierarchical.leaf_seeds = 100;
-  opt.hierarchical.depth = 3;
-  opt.solver.p = 4;
-  const Result r = mesh(box, field, opt);
+  const Result r = mesh(box, field, hierarchical_at_defaults(400, 100, 3, 4));
   CHECK(r.report.valid);
   int leaves = 0, merges = 0, converged = 0;
   for (const auto& [status, n] : r.report.leaf_status) leaves += n, converged += status == "converged" ? n : 0;
@@ -166,13 +167,7 @@ TEST_CASE("a radial field's leaves converge where their seeds come to lie on a c
   // line search failed. Each face's corner now moves by its own planes.
   const Domain box = load_domain("box");
   const Field field = make_field("radial", box);
-  Options opt;
-  opt.method = Method::Hierarchical;
-  opt.seeds = 600;
-  opt.hierarchical.leaf_seeds = 100;
-  opt.hierarchical.depth = 4;
-  opt.solver.p = 4;
-  const Result r = mesh(box, field, opt);
+  const Result r = mesh(box, field, hierarchical_at_defaults(600, 100, 4, 4));
   CHECK(r.report.valid);
   CHECK(r.report.status == Termination::Converged);
   for (const auto& [status, n] : r.report.leaf_status) CHECK(status == "converged");
