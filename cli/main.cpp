@@ -358,8 +358,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--field-sampling", ra.sampling,
                       "where the energy samples a varying field: tetrahedron (once per tetrahedron of a cell's "
-                      "fan, integrated in closed form) | cubature (at every cubature point) | auto (tetrahedron "
-                      "where the density is uniform and only the anisotropy varies, cubature elsewhere)")
+                      "fan, integrated in closed form) | frame (the frame and magnitudes once per tetrahedron, the "
+                      "density at every cubature point) | cubature (at every cubature point) | auto (tetrahedron "
+                      "where the density is uniform and only the anisotropy varies, frame where a framed field's "
+                      "density varies too, cubature elsewhere)")
       ->capture_default_str();
   run_cmd->add_option("--energy", ra.energy,
                       "lp-cvt (cells follow --field) | ovt (Optimal Voronoi Tessellation: power cells follow the "

@@ -181,7 +181,8 @@ LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivative
       derivatives_(derivatives),
       moments_(moments),
       volume_rule_(grundmann_moeller(3, p + margin)),
-      per_tetrahedron_(field.varies() && field.resolved_sampling() == FieldSampling::Tetrahedron) {
+      per_tetrahedron_(field.varies() && field.resolved_sampling() == FieldSampling::Tetrahedron),
+      frame_per_tetrahedron_(field.varies() && field.resolved_sampling() == FieldSampling::Frame) {
   if (p < 2 || p % 2) throw InputError("the power p must be even and >= 2");
   if (!field.varies() && p == 2) {
     const Mat3 M = field.sample(Vec3::Zero(), p).M;
@@ -227,7 +228,7 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
       shares.reset(faces, piece.vertex_count());
     }
     Vec3 own = Vec3::Zero();  // the apex's and the feet's share of dE_i/dx_i
-    if (per_tetrahedron_) {  // the piece's sample points first, for the field's batches
+    if (per_tetrahedron_ || frame_per_tetrahedron_) {  // the piece's sample points first, for the field's batches
       at.clear();
       for (int face = 0; face < piece.face_count(); ++face) {
         const int* loop = piece.face_begin(face);
@@ -239,7 +240,8 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
         }
       }
       jet.resize(at.size());
-      if (gradient) field_.jets(at.data(), at.size(), p_, jet.data());
+      if (frame_per_tetrahedron_) field_.anisotropy_jets(at.data(), at.size(), p_, jet.data());
+      else if (gradient) field_.jets(at.data(), at.size(), p_, jet.data());
       else
         for (std::size_t k = 0; k < at.size(); ++k) jet[k].value = field_.sample(at[k], p_);
     }
@@ -259,6 +261,8 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
         const double vol = tet_volume(t[0], t[1], t[2], t[3]);
         cell_motion::TetTerms terms;
         if (per_tetrahedron_) sampled_tet(jet[tet_index++], p_, t, vol, gradient, second, sums, terms);
+        else if (frame_per_tetrahedron_)
+          frame_sampled_tet(field_, jet[tet_index++], volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
         else if (isotropic) cubature_tet_isotropic(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
         else cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
         if (gradient) cell_motion::add_tet_terms(t, vol, terms, face, own, dEda, ib, id, dEdv, shares);

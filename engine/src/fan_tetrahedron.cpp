@@ -105,6 +105,58 @@ void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, 
   }
 }
 
+// A fan tetrahedron T = (x_i, a, b, d) under the frame and magnitudes
+// sampled once, A = A(c) at sample_point (as sampled_tet's c), and the
+// density at every point: f(y) = rho(y) |A (y - x_i)|_p^p, the same as
+// cubature_tet's |M (y - x_i)|_p^p with M = rho^(1/p) A. At fixed A,
+// df/dy = p rho A^T r^(p-1) + grad(rho) sum_k r_k^p (r = A (y - x_i)); A moves
+// with c, q_m = sum_q w_q p rho (dA/dy_m (y - x_i)) . r^(p-1), and
+// dc/dt_j = kappa / 3 (j = 1..3), dc/dx_i = 1 - kappa.
+void frame_sampled_tet(const Field& field, const FieldJet& frame, const SimplexRule& rule, int p, const Vec3& xi,
+                       const Vec3 t[4], double vol, bool gradient, bool second, CellSums& sums,
+                       cell_motion::TetTerms& terms) {
+  CellIntegrals& out = sums.out;
+  thread_local std::vector<Vec3> points;
+  thread_local std::vector<DensityJet> density;
+  const std::size_t n = cubature_points(rule, t, points);
+  density.resize(n);
+  field.density_jets(points.data(), n, density.data(), gradient);
+  const Mat3& A = frame.value.M;
+  Vec3 q = Vec3::Zero();                                 // dE_T/dc / |T|
+  Eigen::Array3d curvature = Eigen::Array3d::Zero();  // int p (p - 1) rho r^(p-2)
+  for (std::size_t pt = 0; pt < n; ++pt) {
+    const auto& l = rule.barycentric[pt];
+    const Vec3& y = points[pt];
+    const DensityJet& d = density[pt];
+    const double w = vol * rule.weight[pt];
+    const Vec3 dy = y - xi;
+    const Eigen::Array3d r = (A * dy).array();
+    const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
+    const Eigen::Array3d r1 = r2 * r;                 // r^(p-1)
+    const double sum = (r1 * r).sum();
+    const double f = d.rho * sum;
+    out.energy += w * f;
+    out.volume += w;
+    out.mass += w * d.rho;
+    out.moment += (w * d.rho) * y;
+    sums.first_moment += w * dy;
+    if (second) sums.second_moment.noalias() += (w * dy) * dy.transpose();
+    if (!gradient) continue;
+    const Vec3 u = d.rho * (A.transpose() * r1.matrix());
+    out.gradient -= (w * p) * u;  // df/dx_i at fixed A
+    curvature += r2 * (w * p * (p - 1) * d.rho);
+    const Vec3 g = p * u + sum * d.gradient;  // df/dy at fixed A
+    terms.sum_f += rule.weight[pt] * f;
+    for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule.weight[pt] * l[j]) * g;
+    for (int m = 0; m < 3; ++m) q[m] += rule.weight[pt] * p * d.rho * (frame.dM[m] * dy).dot(r1.matrix());
+  }
+  if (!gradient) return;
+  out.hessian.noalias() += A.transpose() * curvature.matrix().asDiagonal() * A;  // eq. (6)
+  const double kappa = (p + 3.0) / (p + 4.0);
+  terms.dfdy[0] += (1 - kappa) * q;
+  for (int j = 1; j < 4; ++j) terms.dfdy[j] += (kappa / 3) * q;
+}
+
 namespace {
 
 // A fan tetrahedron T = (x_i, a, b, d) under the field sampled once, at

@@ -84,7 +84,13 @@ void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, 
 void sampled_tet(const FieldJet& jet, int p, const Vec3 t[4], double vol, bool gradient, bool second, CellSums& sums,
                  cell_motion::TetTerms& terms);
 
-// Where sampled_tet samples the field.
+// The frame sampled once, frame = Field::anisotropy_jets at sample_point(t, p),
+// and the density at the rule's points.
+void frame_sampled_tet(const Field& field, const FieldJet& frame, const SimplexRule& rule, int p, const Vec3& xi,
+                       const Vec3 t[4], double vol, bool gradient, bool second, CellSums& sums,
+                       cell_motion::TetTerms& terms);
+
+// Where sampled_tet and frame_sampled_tet sample the field.
 Vec3 sample_point(const Vec3 t[4], int p);
 
 }  // namespace cvtmesh::fan_tetrahedron

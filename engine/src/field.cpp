@@ -190,7 +190,8 @@ Field Field::framed(std::string name, FrameWithDerivatives frame, const Vec3& mu
 
 FieldSampling Field::resolved_sampling() const {
   if (sampling_ != FieldSampling::Automatic) return sampling_;
-  return density_uniform() ? FieldSampling::Tetrahedron : FieldSampling::Cubature;
+  if (density_uniform()) return FieldSampling::Tetrahedron;
+  return frame_jet_ ? FieldSampling::Frame : FieldSampling::Cubature;
 }
 
 void Field::set_frame_batch(FrameBatch batch) {
@@ -240,6 +241,27 @@ void Field::jets(const Vec3* y, std::size_t n, int p, FieldJet* out) const {
   else
     for (std::size_t k = 0; k < n; ++k) frame[k] = frame_jet_(y[k]);
   for (std::size_t k = 0; k < n; ++k) out[k] = framed_jet(y[k], density[k], frame[k], p);
+}
+
+void Field::anisotropy_jets(const Vec3* y, std::size_t n, int p, FieldJet* out) const {
+  if (frame_jet_) {
+    thread_local std::vector<FrameJet> frame;
+    frame.resize(n);
+    if (frame_batch_) frame_batch_(y, n, frame.data());
+    else
+      for (std::size_t k = 0; k < n; ++k) frame[k] = frame_jet_(y[k]);
+    for (std::size_t k = 0; k < n; ++k) out[k] = framed_jet(y[k], DensityJet{}, frame[k], p);
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    // A = M / s, s = rho^(1/p): dA = (dM - A ds) / s with ds / s = grad(rho) / (p rho).
+    const FieldJet j = jet(y[k], p);
+    const DensityJet d = density_jet(y[k]);
+    const double s = root(d.rho, p);
+    out[k] = FieldJet{};
+    out[k].value.M = j.value.M / s;
+    for (int m = 0; m < 3; ++m) out[k].dM[m] = (j.dM[m] - j.value.M * (d.gradient[m] / (p * d.rho))) / s;
+  }
 }
 
 FieldJet Field::jet(const Vec3& y, int p) const {
@@ -296,7 +318,8 @@ FieldSampling parse_field_sampling(const std::string& name) {
   if (name == "auto") return FieldSampling::Automatic;
   if (name == "cubature") return FieldSampling::Cubature;
   if (name == "tetrahedron") return FieldSampling::Tetrahedron;
-  throw InputError("unknown field sampling '" + name + "' (expected auto, cubature or tetrahedron)");
+  if (name == "frame") return FieldSampling::Frame;
+  throw InputError("unknown field sampling '" + name + "' (expected auto, cubature, tetrahedron or frame)");
 }
 
 const char* to_string(FieldSampling s) {
@@ -304,6 +327,7 @@ const char* to_string(FieldSampling s) {
     case FieldSampling::Automatic: return "auto";
     case FieldSampling::Cubature: return "cubature";
     case FieldSampling::Tetrahedron: return "tetrahedron";
+    case FieldSampling::Frame: return "frame";
   }
   return "unknown";
 }

@@ -122,6 +122,9 @@ TEST_CASE("field sampling: the radial field by the tetrahedron at the default, b
   CHECK(energy_of("--field radial") == energy_of("--field radial --field-sampling tetrahedron"));
   CHECK(energy_of("--field radial") != energy_of("--field radial --field-sampling cubature"));
   CHECK(energy_of("--field periodic") == energy_of("--field periodic --field-sampling cubature"));
+  // levy's density and frame both vary: auto samples its frame once per tetrahedron.
+  CHECK(energy_of("--field levy") == energy_of("--field levy --field-sampling frame"));
+  CHECK(energy_of("--field levy") != energy_of("--field levy --field-sampling cubature"));
   const Outcome bad = run("energy --domain cube20 --field radial --p 4 --field-sampling point --seeds-in " + seeds);
   CHECK(bad.code == 2);
   CHECK(bad.err.find("field sampling 'point'") != std::string::npos);

@@ -158,7 +158,7 @@ TEST_CASE("the gradient is that of the computed energy for every built-in field 
       Field field = make_field(spec, d.domain);
       const std::vector<Vec3> seeds = sample_seeds(d.domain, field, 150, 23);
       INFO("domain " << d.name);
-      for (FieldSampling s : {FieldSampling::Cubature, FieldSampling::Tetrahedron}) {
+      for (FieldSampling s : {FieldSampling::Cubature, FieldSampling::Tetrahedron, FieldSampling::Frame}) {
         field.set_sampling(s);
         INFO("sampling " << to_string(s));
         for (int p : {2, 4}) check_gradient_of(region, LpEnergy(field, p), seeds, 37, std::string(spec) + ", p = " + std::to_string(p));
@@ -213,6 +213,57 @@ TEST_CASE("a field sampled by the tetrahedron: exact where M does not vary, near
   INFO("relative gap at 1,000 and 8,000 seeds: " << gap[0] << ", " << gap[1]);
   CHECK(gap[1] < 0.5 * gap[0]);
   CHECK(gap[1] < 3e-4);
+}
+
+TEST_CASE("a frame sampled by the tetrahedron: exact where it does not vary, near the cubature where it does") {
+  const Domain box = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 200);
+  const Region region = Region::voi(box);
+  // A constant frame with levy's density, given as a framed field: the frame
+  // sampled once per tetrahedron is the frame everywhere, so the energy is
+  // the cubature's (rho |A (y - x)|^p against |rho^(1/p) A (y - x)|^p: rounding).
+  const Mat3 R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const Field levy = make_field("levy", box);
+  Field rotated = Field::framed(
+      "rotated", [&levy](const Vec3& y) { return levy.density(y); },
+      [&levy](const Vec3& y) { return levy.density_jet(y); },
+      [R](const Vec3&) {
+        Field::FrameJet f;
+        f.P = R;
+        for (Mat3& d : f.dP) d.setZero();
+        return f;
+      },
+      Vec3(1, 2, 2));
+  REQUIRE(rotated.resolved_sampling() == FieldSampling::Frame);
+  Field by_cubature = rotated;
+  by_cubature.set_sampling(FieldSampling::Cubature);
+  const std::vector<Vec3> seeds = sample_seeds(box, levy, 300, 5);
+  for (int p : {2, 4, 6}) {
+    const Evaluation a = evaluate(region, LpEnergy(rotated, p), seeds);
+    const Evaluation b = evaluate(region, LpEnergy(by_cubature, p), seeds);
+    CHECK(a.energy == Approx(b.energy).epsilon(1e-12));
+    double worst = 0, largest = 0;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      worst = std::max(worst, (a.gradient[i] - b.gradient[i]).norm());
+      largest = std::max(largest, b.gradient[i].norm());
+    }
+    CHECK(worst <= 1e-10 * largest);
+  }
+  // levy's radial frame varies: the gap to the cubature is that of the
+  // frame's variation across a tetrahedron, and closes as the cells shrink.
+  Field radial_levy = make_field("levy", box);
+  REQUIRE(radial_levy.resolved_sampling() == FieldSampling::Frame);
+  std::vector<double> gap;
+  for (int n : {1000, 8000}) {
+    const std::vector<Vec3> s = sample_seeds(box, radial_levy, n, 11);
+    radial_levy.set_sampling(FieldSampling::Frame);
+    const double by_frame = evaluate(region, LpEnergy(radial_levy, 4), s).energy;
+    radial_levy.set_sampling(FieldSampling::Cubature);
+    const double cubature = evaluate(region, LpEnergy(radial_levy, 4), s).energy;
+    gap.push_back(std::abs(by_frame - cubature) / cubature);
+  }
+  INFO("relative gap at 1,000 and 8,000 seeds: " << gap[0] << ", " << gap[1]);
+  CHECK(gap[1] < 0.5 * gap[0]);
+  CHECK(gap[1] < 1e-3);
 }
 
 TEST_CASE("the gradient is that of the computed energy with eq. (10)'s induced p-norm") {

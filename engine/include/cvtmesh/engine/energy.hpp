@@ -69,6 +69,7 @@ class LpEnergy : public CellEnergy {
   Moments moments_;
   SimplexRule volume_rule_;
   bool per_tetrahedron_;  ///< the field sampled once per fan tetrahedron (Field::resolved_sampling)
+  bool frame_per_tetrahedron_;  ///< its frame and magnitudes once per fan tetrahedron, the density by cubature
   double isotropic_scale_ = 0;  ///< s where M^T M = s I everywhere and p = 2, else 0
 };
 

@@ -25,11 +25,13 @@ namespace cvtmesh {
 enum class Normalisation { MaxMagnitude, InducedNorm };
 
 /// Where the Lp energy samples a varying field (energy.hpp): at the cubature
-/// points of each fan tetrahedron of a cell, or once per fan tetrahedron, which
-/// is then integrated in closed form. Automatic takes the tetrahedron where
-/// the density is uniform and only the anisotropy varies (the error is then
-/// that of the frame's variation across a tetrahedron), cubature elsewhere.
-enum class FieldSampling { Automatic, Cubature, Tetrahedron };
+/// points of each fan tetrahedron of a cell; once per fan tetrahedron, which
+/// is then integrated in closed form; or the frame and magnitudes once per fan
+/// tetrahedron and the density at every cubature point. Automatic takes the
+/// tetrahedron where the density is uniform and only the anisotropy varies,
+/// the frame where both vary and the field is framed (the error is then that
+/// of the frame's variation across a tetrahedron), cubature elsewhere.
+enum class FieldSampling { Automatic, Cubature, Tetrahedron, Frame };
 
 /// The field at a point for a given power p.
 struct FieldSample {
@@ -123,6 +125,9 @@ class Field {
   FieldJet jet(const Vec3& y, int p) const;
   /// jet at n points (out[k] at y[k]): the density by one batch call where it has one.
   void jets(const Vec3* y, std::size_t n, int p, FieldJet* out) const;
+  /// The anisotropy without the density, A = M / rho^(1/p) (eq. 10's D P / ||D P||),
+  /// and dA/dy at n points, as FieldJets (value.rho = 1): the frame's batch where it has one.
+  void anisotropy_jets(const Vec3* y, std::size_t n, int p, FieldJet* out) const;
   /// Whether M depends on y at all (a uniform field is never sampled by the energy).
   bool varies() const { return !uniform_; }
   /// Whether M = rho^(1/p) I (built by isotropic()).
