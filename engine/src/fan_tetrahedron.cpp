@@ -25,6 +25,18 @@ std::size_t cubature_points(const SimplexRule& rule, const Vec3 t[4], std::vecto
   return n;
 }
 
+// A cubature point's share of a cell's integrals: the integrand f and the
+// density rho at y (dy = y - x_i), the point's weight w.
+void add_point(CellSums& sums, double w, double f, double rho, const Vec3& y, const Vec3& dy, bool second) {
+  CellIntegrals& out = sums.out;
+  out.energy += w * f;
+  out.volume += w;
+  out.mass += w * rho;
+  out.moment += (w * rho) * y;
+  sums.first_moment += w * dy;
+  if (second) sums.second_moment.noalias() += (w * dy) * dy.transpose();
+}
+
 }  // namespace
 
 // A varying field: the rule's points, with the field's derivative for df/dy.
@@ -49,12 +61,7 @@ void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3
     const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
     const Eigen::Array3d r1 = r2 * r;                 // r^(p-1)
     const double f = (r1 * r).sum();
-    out.energy += w * f;
-    out.volume += w;
-    out.mass += w * jet.value.rho;
-    out.moment += (w * jet.value.rho) * y;
-    sums.first_moment += w * dy;
-    if (second) sums.second_moment.noalias() += (w * dy) * dy.transpose();
+    add_point(sums, w, f, jet.value.rho, y, dy, second);
     if (!gradient) continue;
     const Vec3 u = M.transpose() * r1.matrix();
     out.gradient -= (w * p) * u;  // df/dx_i
@@ -89,12 +96,7 @@ void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, 
     const Eigen::Array3d a1 = a2 * a;                 // dy^(p-1)
     const double sum = (a1 * a).sum();
     const double f = d.rho * sum;
-    out.energy += w * f;
-    out.volume += w;
-    out.mass += w * d.rho;
-    out.moment += (w * d.rho) * y;
-    sums.first_moment += w * dy;
-    if (second) sums.second_moment.noalias() += (w * dy) * dy.transpose();
+    add_point(sums, w, f, d.rho, y, dy, second);
     if (!gradient) continue;
     const Vec3 u = d.rho * a1.matrix();
     out.gradient -= (w * p) * u;  // df/dx_i
@@ -135,12 +137,7 @@ void frame_sampled_tet(const Field& field, const FieldJet& frame, const SimplexR
     const Eigen::Array3d r1 = r2 * r;                 // r^(p-1)
     const double sum = (r1 * r).sum();
     const double f = d.rho * sum;
-    out.energy += w * f;
-    out.volume += w;
-    out.mass += w * d.rho;
-    out.moment += (w * d.rho) * y;
-    sums.first_moment += w * dy;
-    if (second) sums.second_moment.noalias() += (w * dy) * dy.transpose();
+    add_point(sums, w, f, d.rho, y, dy, second);
     if (!gradient) continue;
     const Vec3 u = d.rho * (A.transpose() * r1.matrix());
     out.gradient -= (w * p) * u;  // df/dx_i at fixed A

@@ -50,6 +50,50 @@ std::vector<NamedDomain> gradient_domains() {
   return d;
 }
 
+// A fixed rotation, and a framed field's frame that is that rotation everywhere.
+Mat3 rotation() { return Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix(); }
+Field::FrameWithDerivatives constant_frame(const Mat3& R) {
+  return [R](const Vec3&) {
+    Field::FrameJet f;
+    f.P = R;
+    for (Mat3& d : f.dP) d.setZero();
+    return f;
+  };
+}
+
+// Two fields give the same energy (to 1e-12) and gradient (to 1e-10 of its
+// largest) at p = 2, 4 and 6.
+void check_same_energy(const Region& region, const Field& a_field, const Field& b_field, const std::vector<Vec3>& seeds) {
+  for (int p : {2, 4, 6}) {
+    const Evaluation a = evaluate(region, LpEnergy(a_field, p), seeds);
+    const Evaluation b = evaluate(region, LpEnergy(b_field, p), seeds);
+    INFO("p = " << p);
+    CHECK(a.energy == Approx(b.energy).epsilon(1e-12));
+    double worst = 0, largest = 0;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      worst = std::max(worst, (a.gradient[i] - b.gradient[i]).norm());
+      largest = std::max(largest, b.gradient[i].norm());
+    }
+    CHECK(worst <= 1e-10 * largest);
+  }
+}
+
+// The relative gap between the energy under `sampling` and the cubature's at
+// 1,000 and 8,000 random seeds (p = 4).
+std::vector<double> gap_to_cubature(const Domain& domain, Field field, FieldSampling sampling) {
+  const Region region = Region::voi(domain);
+  std::vector<double> gap;
+  for (int n : {1000, 8000}) {
+    const std::vector<Vec3> s = sample_seeds(domain, field, n, 11);
+    field.set_sampling(sampling);
+    const double sampled = evaluate(region, LpEnergy(field, 4), s).energy;
+    field.set_sampling(FieldSampling::Cubature);
+    const double by_cubature = evaluate(region, LpEnergy(field, 4), s).energy;
+    gap.push_back(std::abs(sampled - by_cubature) / by_cubature);
+  }
+  return gap;
+}
+
 }  // namespace
 
 TEST_CASE("f_aniso with M = I and p = 2 equals f_cent and its gradient 2V(x - c)") {
@@ -172,44 +216,17 @@ TEST_CASE("a field sampled by the tetrahedron: exact where M does not vary, near
   const Region region = Region::voi(box);
   // A frame that does not vary, given as a varying field: the closed form
   // over the fan's tetrahedra must be the uniform field's energy and gradient.
-  const Mat3 R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  Field rotated = Field::framed(
-      "rotated",
-      [R](const Vec3&) {
-        Field::FrameJet f;
-        f.P = R;
-        for (Mat3& d : f.dP) d.setZero();
-        return f;
-      },
-      Vec3(1, 2, 2));
+  const Mat3 R = rotation();
+  Field rotated = Field::framed("rotated", constant_frame(R), Vec3(1, 2, 2));
   REQUIRE(rotated.varies());
   REQUIRE(rotated.resolved_sampling() == FieldSampling::Tetrahedron);
   const Field uniform = Field::uniform("rotated", Mat3(Vec3(0.5, 1, 1).asDiagonal()) * R);
   const std::vector<Vec3> seeds = sample_seeds(box, uniform, 300, 5);
-  for (int p : {2, 4, 6}) {
-    const Evaluation a = evaluate(region, LpEnergy(rotated, p), seeds);
-    const Evaluation b = evaluate(region, LpEnergy(uniform, p), seeds);
-    CHECK(a.energy == Approx(b.energy).epsilon(1e-12));
-    double worst = 0, largest = 0;
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-      worst = std::max(worst, (a.gradient[i] - b.gradient[i]).norm());
-      largest = std::max(largest, b.gradient[i].norm());
-    }
-    CHECK(worst <= 1e-10 * largest);
-  }
+  check_same_energy(region, rotated, uniform, seeds);
   // The radial frame varies: sampling it once per tetrahedron differs from the
   // cubature by an error of the order of the frame's variation across a
   // tetrahedron squared, so the gap closes as the cells shrink.
-  Field radial = make_field("radial", box);
-  std::vector<double> gap;
-  for (int n : {1000, 8000}) {
-    const std::vector<Vec3> s = sample_seeds(box, radial, n, 11);
-    radial.set_sampling(FieldSampling::Tetrahedron);
-    const double by_tet = evaluate(region, LpEnergy(radial, 4), s).energy;
-    radial.set_sampling(FieldSampling::Cubature);
-    const double by_cubature = evaluate(region, LpEnergy(radial, 4), s).energy;
-    gap.push_back(std::abs(by_tet - by_cubature) / by_cubature);
-  }
+  const std::vector<double> gap = gap_to_cubature(box, make_field("radial", box), FieldSampling::Tetrahedron);
   INFO("relative gap at 1,000 and 8,000 seeds: " << gap[0] << ", " << gap[1]);
   CHECK(gap[1] < 0.5 * gap[0]);
   CHECK(gap[1] < 3e-4);
@@ -221,46 +238,19 @@ TEST_CASE("a frame sampled by the tetrahedron: exact where it does not vary, nea
   // A constant frame with levy's density, given as a framed field: the frame
   // sampled once per tetrahedron is the frame everywhere, so the energy is
   // the cubature's (rho |A (y - x)|^p against |rho^(1/p) A (y - x)|^p: rounding).
-  const Mat3 R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   const Field levy = make_field("levy", box);
   Field rotated = Field::framed(
       "rotated", [&levy](const Vec3& y) { return levy.density(y); },
-      [&levy](const Vec3& y) { return levy.density_jet(y); },
-      [R](const Vec3&) {
-        Field::FrameJet f;
-        f.P = R;
-        for (Mat3& d : f.dP) d.setZero();
-        return f;
-      },
-      Vec3(1, 2, 2));
+      [&levy](const Vec3& y) { return levy.density_jet(y); }, constant_frame(rotation()), Vec3(1, 2, 2));
   REQUIRE(rotated.resolved_sampling() == FieldSampling::Frame);
   Field by_cubature = rotated;
   by_cubature.set_sampling(FieldSampling::Cubature);
   const std::vector<Vec3> seeds = sample_seeds(box, levy, 300, 5);
-  for (int p : {2, 4, 6}) {
-    const Evaluation a = evaluate(region, LpEnergy(rotated, p), seeds);
-    const Evaluation b = evaluate(region, LpEnergy(by_cubature, p), seeds);
-    CHECK(a.energy == Approx(b.energy).epsilon(1e-12));
-    double worst = 0, largest = 0;
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-      worst = std::max(worst, (a.gradient[i] - b.gradient[i]).norm());
-      largest = std::max(largest, b.gradient[i].norm());
-    }
-    CHECK(worst <= 1e-10 * largest);
-  }
+  check_same_energy(region, rotated, by_cubature, seeds);
   // levy's radial frame varies: the gap to the cubature is that of the
   // frame's variation across a tetrahedron, and closes as the cells shrink.
-  Field radial_levy = make_field("levy", box);
-  REQUIRE(radial_levy.resolved_sampling() == FieldSampling::Frame);
-  std::vector<double> gap;
-  for (int n : {1000, 8000}) {
-    const std::vector<Vec3> s = sample_seeds(box, radial_levy, n, 11);
-    radial_levy.set_sampling(FieldSampling::Frame);
-    const double by_frame = evaluate(region, LpEnergy(radial_levy, 4), s).energy;
-    radial_levy.set_sampling(FieldSampling::Cubature);
-    const double cubature = evaluate(region, LpEnergy(radial_levy, 4), s).energy;
-    gap.push_back(std::abs(by_frame - cubature) / cubature);
-  }
+  REQUIRE(make_field("levy", box).resolved_sampling() == FieldSampling::Frame);
+  const std::vector<double> gap = gap_to_cubature(box, make_field("levy", box), FieldSampling::Frame);
   INFO("relative gap at 1,000 and 8,000 seeds: " << gap[0] << ", " << gap[1]);
   CHECK(gap[1] < 0.5 * gap[0]);
   CHECK(gap[1] < 1e-3);
