@@ -25,6 +25,20 @@ std::size_t cubature_points(const SimplexRule& rule, const Vec3 t[4], std::vecto
   return n;
 }
 
+// The components r of M (y - x_i) at a point, raised: r^(p-2), r^(p-1) and
+// sum_k r_k^p (componentwise, p even).
+struct Powers {
+  Eigen::Array3d r2, r1;
+  double sum;
+};
+Powers powers(const Eigen::Array3d& r, int p) {
+  Powers out;
+  out.r2 = even_power(r, p - 2);
+  out.r1 = out.r2 * r;
+  out.sum = (out.r1 * r).sum();
+  return out;
+}
+
 // A cubature point's share of a cell's integrals: the integrand f and the
 // density rho at y (dy = y - x_i), the point's weight w.
 void add_point(CellSums& sums, double w, double f, double rho, const Vec3& y, const Vec3& dy, bool second) {
@@ -57,18 +71,16 @@ void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3
     const Mat3& M = jet.value.M;
     const double w = vol * rule.weight[pt];
     const Vec3 dy = y - xi;
-    const Eigen::Array3d r = (M * dy).array();
-    const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
-    const Eigen::Array3d r1 = r2 * r;                 // r^(p-1)
-    const double f = (r1 * r).sum();
+    const Powers r = powers((M * dy).array(), p);
+    const double f = r.sum;
     add_point(sums, w, f, jet.value.rho, y, dy, second);
     if (!gradient) continue;
-    const Vec3 u = M.transpose() * r1.matrix();
+    const Vec3 u = M.transpose() * r.r1.matrix();
     out.gradient -= (w * p) * u;  // df/dx_i
-    const Mat3 DM = (r2 * (w * p * (p - 1))).matrix().asDiagonal() * M;
+    const Mat3 DM = (r.r2 * (w * p * (p - 1))).matrix().asDiagonal() * M;
     out.hessian.noalias() += M.transpose() * DM;  // eq. (6)
     Vec3 g = p * u;                                // df/dy
-    for (int m = 0; m < 3; ++m) g[m] += p * (jet.dM[m] * dy).dot(r1.matrix());
+    for (int m = 0; m < 3; ++m) g[m] += p * (jet.dM[m] * dy).dot(r.r1.matrix());
     terms.sum_f += rule.weight[pt] * f;
     for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule.weight[pt] * l[j]) * g;
   }
@@ -91,17 +103,14 @@ void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, 
     const DensityJet& d = density[pt];
     const double w = vol * rule.weight[pt];
     const Vec3 dy = y - xi;
-    const Eigen::Array3d a = dy.array();
-    const Eigen::Array3d a2 = even_power(a, p - 2);  // componentwise dy^(p-2)
-    const Eigen::Array3d a1 = a2 * a;                 // dy^(p-1)
-    const double sum = (a1 * a).sum();
-    const double f = d.rho * sum;
+    const Powers a = powers(dy.array(), p);
+    const double f = d.rho * a.sum;
     add_point(sums, w, f, d.rho, y, dy, second);
     if (!gradient) continue;
-    const Vec3 u = d.rho * a1.matrix();
+    const Vec3 u = d.rho * a.r1.matrix();
     out.gradient -= (w * p) * u;  // df/dx_i
-    out.hessian.diagonal() += (a2 * (w * p * (p - 1) * d.rho)).matrix();  // eq. (6)
-    const Vec3 g = p * u + sum * d.gradient;  // df/dy
+    out.hessian.diagonal() += (a.r2 * (w * p * (p - 1) * d.rho)).matrix();  // eq. (6)
+    const Vec3 g = p * u + a.sum * d.gradient;  // df/dy
     terms.sum_f += rule.weight[pt] * f;
     for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule.weight[pt] * l[j]) * g;
   }
@@ -132,20 +141,17 @@ void frame_sampled_tet(const Field& field, const FieldJet& frame, const SimplexR
     const DensityJet& d = density[pt];
     const double w = vol * rule.weight[pt];
     const Vec3 dy = y - xi;
-    const Eigen::Array3d r = (A * dy).array();
-    const Eigen::Array3d r2 = even_power(r, p - 2);  // componentwise r^(p-2)
-    const Eigen::Array3d r1 = r2 * r;                 // r^(p-1)
-    const double sum = (r1 * r).sum();
-    const double f = d.rho * sum;
+    const Powers r = powers((A * dy).array(), p);
+    const double f = d.rho * r.sum;
     add_point(sums, w, f, d.rho, y, dy, second);
     if (!gradient) continue;
-    const Vec3 u = d.rho * (A.transpose() * r1.matrix());
+    const Vec3 u = d.rho * (A.transpose() * r.r1.matrix());
     out.gradient -= (w * p) * u;  // df/dx_i at fixed A
-    curvature += r2 * (w * p * (p - 1) * d.rho);
-    const Vec3 g = p * u + sum * d.gradient;  // df/dy at fixed A
+    curvature += r.r2 * (w * p * (p - 1) * d.rho);
+    const Vec3 g = p * u + r.sum * d.gradient;  // df/dy at fixed A
     terms.sum_f += rule.weight[pt] * f;
     for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule.weight[pt] * l[j]) * g;
-    for (int m = 0; m < 3; ++m) q[m] += rule.weight[pt] * p * d.rho * (frame.dM[m] * dy).dot(r1.matrix());
+    for (int m = 0; m < 3; ++m) q[m] += rule.weight[pt] * p * d.rho * (frame.dM[m] * dy).dot(r.r1.matrix());
   }
   if (!gradient) return;
   out.hessian.noalias() += A.transpose() * curvature.matrix().asDiagonal() * A;  // eq. (6)
