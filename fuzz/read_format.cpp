@@ -77,10 +77,12 @@ const Reader& reader(const std::string& format) {
          read_tetgen(write("in.node", p[0]));
        }},
       {"polymesh_openfoam", [](const std::string& input) {
-         const char* names[] = {"points", "faces", "owner", "neighbour", "boundary"};
-         const auto p = test::fuzz_input_parts(input, 5);
+         const char* names[] = {"points", "faces", "owner", "neighbour", "boundary", "cellZones"};
+         const auto p = test::fuzz_input_parts(input, 6);
          fs::create_directories(work_dir() / "polyMesh");
-         for (int k = 0; k < 5; ++k) write(std::string("polyMesh/") + names[k], p[k]);
+         fs::remove(work_dir() / "polyMesh" / "cellZones");
+         for (int k = 0; k < 6; ++k)
+           if (k < 5 || !p[k].empty()) write(std::string("polyMesh/") + names[k], p[k]);  // cellZones is optional
          check_polymesh((work_dir() / "polyMesh").string());
        }}};
   return readers.at(format);

@@ -1,6 +1,7 @@
 #include "cvtmesh/io/polymesh_io.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -137,6 +138,28 @@ class FoamFile {
   }
   bool binary() const { return binary_; }
 
+  /// The next character after whitespace and comments, not consumed (0 at the end).
+  char peek() {
+    skip();
+    return pos_ < text_.size() ? text_[pos_] : '\0';
+  }
+  /// A name or keyword: letters, digits and _ < > . : -
+  std::string word() {
+    skip();
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) ||
+                                   std::strchr("_<>.:-", text_[pos_]) != nullptr))
+      ++pos_;
+    if (pos_ == start) fail(pos_, "a name");
+    return text_.substr(start, pos_ - start);
+  }
+  /// Past the ';' that ends a dictionary entry of no interest.
+  void skip_entry() {
+    const std::size_t end = text_.find(';', pos_);
+    if (end == std::string::npos) fail(pos_, "';'");
+    pos_ = end + 1;
+  }
+
   long count() {
     skip();
     char* end = nullptr;
@@ -207,6 +230,44 @@ class FoamFile {
   std::size_t pos_ = 0;
   bool binary_ = false;
 };
+
+// The region of each cell from the cellZones file, as write_openfoam names
+// them (region<id>; any other zone is numbered by its place, from 1), so that
+// faces between zones are checked as interfaces, as in the VTU's region data.
+// Cells in no zone, or a case without cellZones, are region 0.
+std::vector<int> cell_zones(const fs::path& poly, long cells) {
+  std::vector<int> region(static_cast<std::size_t>(cells), 0);
+  const fs::path path = poly / "cellZones";
+  if (!fs::exists(path)) return region;
+  FoamFile f(path);
+  const long zones = f.count();
+  f.expect('(');
+  for (long z = 0; z < zones; ++z) {
+    const std::string name = f.word();
+    int id = static_cast<int>(z + 1);
+    if (name.size() > 6 && name.compare(0, 6, "region") == 0 &&
+        name.find_first_not_of("0123456789", 6) == std::string::npos && name.size() < 15)
+      id = std::stoi(name.substr(6));
+    f.expect('{');
+    while (f.peek() != '}') {
+      if (f.word() != "cellLabels") {
+        f.skip_entry();
+        continue;
+      }
+      if (f.word() != "List<label>")
+        throw InputError(path.string() + ": zone " + name + ": expected cellLabels List<label>");
+      for (long c : f.labels()) {
+        if (c < 0 || c >= cells) throw InputError(path.string() + ": zone " + name + " has cell " + std::to_string(c) +
+                                                  " of " + std::to_string(cells));
+        region[static_cast<std::size_t>(c)] = id;
+      }
+      f.expect(';');
+    }
+    f.expect('}');
+  }
+  f.expect(')');
+  return region;
+}
 
 PolyMesh from_openfoam(const fs::path& dir, std::vector<std::string>& problems) {
   fs::path poly = dir;
@@ -287,7 +348,7 @@ PolyMesh from_openfoam(const fs::path& dir, std::vector<std::string>& problems) 
     if (c >= static_cast<long>(uses.size()) || uses[c] == 0)
       throw InputError((poly / "owner").string() + ": cell " + std::to_string(c) + " has no faces");
   for (long c = 0; c < cells; ++c) mesh.cell_seed.push_back(static_cast<int>(c));
-  mesh.cell_region.assign(cells, 0);
+  mesh.cell_region = cell_zones(poly, cells);
   return mesh;
 }
 

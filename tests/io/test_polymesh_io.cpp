@@ -73,6 +73,35 @@ TEST_CASE("OpenFOAM cases, ASCII and binary, are read back as written") {
   }
 }
 
+TEST_CASE("an OpenFOAM case's cellZones are read back as the cells' regions") {
+  std::vector<std::string> problems;
+  PolyMesh mesh = read_polymesh(write_file("io_two_zones.vtu", two_boxes()), problems);
+  mesh.cell_region = {3, 7};
+  for (bool binary : {false, true}) {
+    const std::string dir = scratch("io_zones") + std::to_string(binary);
+    write_openfoam(dir, mesh, binary);
+    const PolyMesh back = read_polymesh(dir, problems);
+    CHECK(back.cell_region == std::vector<int>{3, 7});
+  }
+  // Zones named otherwise are numbered by their place; a cell in none is region 0.
+  const std::string dir = scratch("io_zones_named");
+  write_openfoam(dir, mesh, false);
+  const std::string zones = dir + "/constant/polyMesh/cellZones";
+  const std::string text = slurp(zones);
+  const std::size_t head = text.find('}') + 1;
+  auto put = [&](const std::string& t) { std::ofstream(zones, std::ios::binary) << t; };
+  put(text.substr(0, head) + "\n1\n(\nrock\n{\n    type cellZone;\n    cellLabels List<label> 1(1);\n}\n)\n");
+  CHECK(read_polymesh(dir, problems).cell_region == std::vector<int>{0, 1});
+  put(text.substr(0, head) + "\n1\n(\nrock\n{\n    cellLabels List<label> 1(2);\n}\n)\n");
+  CHECK_THROWS_WITH(read_polymesh(dir, problems), Catch::Contains("zone rock has cell 2 of 2"));
+  // Cut anywhere, the file is refused, never read in part.
+  for (std::size_t cut = head; cut + 2 < text.size(); cut += 5) {
+    put(text.substr(0, cut));
+    INFO("cellZones cut at " << cut);
+    CHECK_THROWS_AS(read_polymesh(dir, problems), InputError);
+  }
+}
+
 TEST_CASE("truncated, damaged and garbage meshes are rejected without crashing") {
   const std::string vtu = two_boxes();
   for (std::size_t cut = 0; cut < vtu.size(); cut += 37) read_or_reject(write_file("io_cut.vtu", vtu.substr(0, cut)));

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A Gmsh model of two physical volumes (a ball inside a box, a curved
 # interface) meshed region by region: checkMesh accepts the case, which has a
-# cellZone per region, and `cvtmesh check` the VTU.
+# cellZone per region, and `cvtmesh check` the VTU and the case.
 # usage: check_openfoam_regions.sh CVTMESH_BINARY WORK_DIR
 set -euo pipefail
 bin=$1
@@ -29,3 +29,6 @@ grep -q "^region1$" "$zones" || { echo "no cellZone region1" >&2; exit 1; }
 grep -q "^region2$" "$zones" || { echo "no cellZone region2" >&2; exit 1; }
 "$bin" run --quiet --out "$work/ball.vtu" "${args[@]}"
 "$bin" check "$work/ball.vtu" --volume 1 | tail -n 1 | grep -q "^valid$" || { echo "cvtmesh check: not valid" >&2; exit 1; }
+# The case reads back with its cellZones as regions: the interface faces merged
+# across the ball's bends are checked as interfaces, not as inner faces.
+"$bin" check "$work/case" --volume 1 | tail -n 1 | grep -q "^valid$" || { echo "cvtmesh check of the case: not valid" >&2; exit 1; }
