@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -71,30 +73,41 @@ Grid polyhedra(const PolyMesh& mesh) {
   return g;
 }
 
-// The bytes of one array as VTK reads them from appended raw data: with zlib,
-// a header [#blocks, block size, size of a partial last block (0 if none),
-// compressed size of each block] then the compressed blocks; without, the byte
-// count then the bytes. Header words are UInt64 (header_type="UInt64"). An
-// array is given in pieces (begin, write..., end), and compressed a block at
-// a time as its pieces arrive.
+// The arrays of <AppendedData>, written straight into the file as VTK reads
+// them: with zlib, each array a header [#blocks, block size, size of a
+// partial last block (0 if none), compressed size of each block] then the
+// compressed blocks; without, the byte count then the bytes (header words
+// UInt64, header_type="UInt64"). The XML before the data gives each array's
+// offset, and an array's header the sizes of its compressed blocks, neither
+// known before the bytes are compressed: both are written as placeholders
+// and filled in once known, so that the writer holds one block of an array,
+// never the file (400 MB for a million cells).
 class AppendedData {
  public:
-  explicit AppendedData(bool compress) : compress_(compress) {}
-  /// Starts an array of `bytes` bytes; returns its offset.
-  std::size_t begin(std::size_t bytes) {
-    const std::size_t offset = blob_.size();
+  AppendedData(std::ofstream& out, bool compress) : out_(out), compress_(compress) {}
+  /// In the XML: a DataArray whose offset the next array not yet tagged gets.
+  void tag(const char* type, const std::string& name, int components) {
+    out_ << "<DataArray type=\"" << type << "\"";
+    if (!name.empty()) out_ << " Name=\"" << name << "\"";
+    if (components > 1) out_ << " NumberOfComponents=\"" << components << "\"";
+    out_ << " format=\"appended\" offset=\"";
+    offset_at_.push_back(out_.tellp());
+    out_ << std::string(digits, '0') << "\"/>\n";
+  }
+  /// After the XML: where the offsets count from.
+  void start() { start_ = out_.tellp(); }
+  /// Starts the next array, of `bytes` bytes.
+  void begin(std::size_t bytes) {
+    offset_.push_back(static_cast<std::uint64_t>(out_.tellp() - start_));
     left_ = bytes;
-    if (!compress_) {
-      put(static_cast<std::uint64_t>(bytes));
-      return offset;
-    }
+    if (!compress_) return put(bytes);
     const std::size_t blocks = bytes == 0 ? 0 : (bytes + block - 1) / block;
-    put(static_cast<std::uint64_t>(blocks));
-    put(static_cast<std::uint64_t>(block));
-    put(static_cast<std::uint64_t>(bytes % block));
-    sizes_ = blob_.size();
-    for (std::size_t b = 0; b < blocks; ++b) put(std::uint64_t{0});
-    return offset;
+    put(blocks);
+    put(block);
+    put(bytes % block);
+    sizes_at_ = out_.tellp();
+    sizes_.clear();
+    for (std::size_t b = 0; b < blocks; ++b) put(0);
   }
   /// The array's next n bytes.
   void write(const void* data, std::size_t n) {
@@ -109,41 +122,59 @@ class AppendedData {
       if (raw_.size() == block || left_ == 0) flush();
     }
   }
-  void end() const {
+  void end() {
     if (left_ != 0 || !raw_.empty()) throw std::logic_error("a VTU data array got fewer bytes than it announced");
+    if (!compress_ || sizes_.empty()) return;
+    const std::streampos here = out_.tellp();
+    out_.seekp(sizes_at_);
+    append(sizes_.data(), 8 * sizes_.size());
+    out_.seekp(here);
   }
-  std::size_t add(const void* data, std::size_t bytes) {
-    const std::size_t offset = begin(bytes);
+  void add(const void* data, std::size_t bytes) {
+    begin(bytes);
     write(data, bytes);
     end();
-    return offset;
   }
-  const std::string& bytes() const { return blob_; }
+  /// After the last array: the offsets into the XML.
+  void finish() {
+    if (offset_.size() != offset_at_.size()) throw std::logic_error("VTU data arrays and their tags do not match");
+    const std::streampos here = out_.tellp();
+    for (std::size_t k = 0; k < offset_.size(); ++k) {
+      char text[digits + 1];
+      std::snprintf(text, sizeof text, "%0*llu", digits, static_cast<unsigned long long>(offset_[k]));
+      out_.seekp(offset_at_[k]);
+      out_.write(text, digits);
+    }
+    out_.seekp(here);
+  }
 
  private:
   static constexpr std::size_t block = 1 << 20;
+  static constexpr int digits = 20;  // any 64-bit offset, zero-padded (VTK reads it as decimal)
   void flush() {
 #ifdef CVTMESH_WITH_ZLIB
-    uLongf out = compressBound(static_cast<uLong>(raw_.size()));
-    const std::size_t at = blob_.size();
-    blob_.resize(at + out);
-    if (compress2(reinterpret_cast<Bytef*>(&blob_[at]), &out, reinterpret_cast<const Bytef*>(raw_.data()),
+    uLongf size = compressBound(static_cast<uLong>(raw_.size()));
+    packed_.resize(size);
+    if (compress2(reinterpret_cast<Bytef*>(packed_.data()), &size, reinterpret_cast<const Bytef*>(raw_.data()),
                   static_cast<uLong>(raw_.size()), 6) != Z_OK)
       throw std::runtime_error("zlib could not compress a VTU data array");
-    blob_.resize(at + out);
-    const std::uint64_t size = out;
-    std::memcpy(&blob_[sizes_], &size, 8);
-    sizes_ += 8;
+    append(packed_.data(), size);
+    sizes_.push_back(size);
 #endif
     raw_.clear();
   }
   void put(std::uint64_t v) { append(&v, 8); }
-  void append(const void* data, std::size_t n) { blob_.append(static_cast<const char*>(data), n); }
+  void append(const void* data, std::size_t n) { out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(n)); }
+  std::ofstream& out_;
   bool compress_;
-  std::string blob_;
-  std::string raw_;       // the block being filled
-  std::size_t left_ = 0;  // bytes of the array still to come
-  std::size_t sizes_ = 0; // where the next block's compressed size goes
+  std::streampos start_{};
+  std::vector<std::streampos> offset_at_;  // where each tag's offset goes in the XML
+  std::vector<std::uint64_t> offset_;      // each array's offset from start_
+  std::string raw_;                        // the block being filled
+  std::string packed_;                     // its compressed bytes
+  std::vector<std::uint64_t> sizes_;       // the current array's compressed block sizes
+  std::streampos sizes_at_{};              // where they go
+  std::size_t left_ = 0;                   // bytes of the array still to come
 };
 
 // The grid's points and cells; polyhedra also have faces and faceoffsets.
@@ -188,44 +219,43 @@ void write_ascii(std::ofstream& out, const std::vector<Vec3>& points, const Grid
 
 void write_appended(std::ofstream& out, const std::vector<Vec3>& points, const Grid& g,
                     const std::vector<CellArray>& cell_data, bool compress) {
-  AppendedData data(compress);
-  auto tag = [&](const char* type, const std::string& name, int components, std::size_t offset) {
-    out << "<DataArray type=\"" << type << "\"";
-    if (!name.empty()) out << " Name=\"" << name << "\"";
-    if (components > 1) out << " NumberOfComponents=\"" << components << "\"";
-    out << " format=\"appended\" offset=\"" << offset << "\"/>\n";
-  };
-  auto array = [&](const char* type, const std::string& name, int components, const void* values, std::size_t bytes) {
-    tag(type, name, components, data.add(values, bytes));
-  };
-  auto int64 = [&](const char* name, const std::vector<std::int64_t>& v) {
-    array("Int64", name, 1, v.data(), 8 * v.size());
-  };
-  // An array of `count` values produced cell by cell.
-  auto int64_cells = [&](const char* name, const Grid::Values& values, std::int64_t count) {
-    tag("Int64", name, 1, data.begin(8 * static_cast<std::size_t>(count)));
-    g.each(values, [&](const std::vector<std::int64_t>& v) { data.write(v.data(), 8 * v.size()); });
-    data.end();
-  };
+  AppendedData data(out, compress);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
       << " header_type=\"UInt64\"" << (compress ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n"
       << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
       << g.cells() << "\">\n<Points>\n";
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "points are stored as packed triples");
-  array("Float64", "", 3, points.data(), sizeof(Vec3) * points.size());
+  data.tag("Float64", "", 3);
   out << "</Points>\n<Cells>\n";
-  int64_cells("connectivity", g.connectivity, g.offsets.empty() ? 0 : g.offsets.back());
-  int64("offsets", g.offsets);
-  array("UInt8", "types", 1, g.types.data(), g.types.size());
+  data.tag("Int64", "connectivity", 1);
+  data.tag("Int64", "offsets", 1);
+  data.tag("UInt8", "types", 1);
   if (!g.face_offsets.empty()) {
-    int64_cells("faces", g.faces, g.face_offsets.back());
-    int64("faceoffsets", g.face_offsets);
+    data.tag("Int64", "faces", 1);
+    data.tag("Int64", "faceoffsets", 1);
   }
   out << "</Cells>\n<CellData>\n";
-  for (const CellArray& c : cell_data) array("Float64", c.name, 1, c.value.data(), 8 * c.value.size());
+  for (const CellArray& c : cell_data) data.tag("Float64", c.name, 1);
   out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
-  out.write(data.bytes().data(), static_cast<std::streamsize>(data.bytes().size()));
+  data.start();
+  // The arrays in the order of their tags; the point lists produced cell by cell.
+  auto int64 = [&](const std::vector<std::int64_t>& v) { data.add(v.data(), 8 * v.size()); };
+  auto int64_cells = [&](const Grid::Values& values, std::int64_t count) {
+    data.begin(8 * static_cast<std::size_t>(count));
+    g.each(values, [&](const std::vector<std::int64_t>& v) { data.write(v.data(), 8 * v.size()); });
+    data.end();
+  };
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "points are stored as packed triples");
+  data.add(points.data(), sizeof(Vec3) * points.size());
+  int64_cells(g.connectivity, g.offsets.empty() ? 0 : g.offsets.back());
+  int64(g.offsets);
+  data.add(g.types.data(), g.types.size());
+  if (!g.face_offsets.empty()) {
+    int64_cells(g.faces, g.face_offsets.back());
+    int64(g.face_offsets);
+  }
+  for (const CellArray& c : cell_data) data.add(c.value.data(), 8 * c.value.size());
   out << "\n</AppendedData>\n</VTKFile>\n";
+  data.finish();
 }
 
 void write_grid(const std::string& path, const std::vector<Vec3>& points, const Grid& grid,
