@@ -102,9 +102,14 @@ def main():
             loop = pts[stream[k + 1:k + 1 + m]]
             loops.append(loop)
             k += 1 + m
-            o = loop[0]
-            for j in range(1, m - 1):
-                vol += np.dot(o, np.cross(loop[j], loop[j + 1])) / 6.0
+        # Relative to one of the cell's points: from the origin, the terms of a
+        # small cell far from it cancel (1e-10 relative at a million cells of
+        # the unit cube), and the sum would fail the comparison below.
+        base = loops[0][0] if loops else np.zeros(3)
+        for loop in loops:
+            q = loop - base
+            for j in range(1, len(q) - 1):
+                vol += np.dot(q[0], np.cross(q[j], q[j + 1])) / 6.0
         if a.convex:
             # No vertex of the cell beyond any of its face planes (outward normals).
             allp = np.concatenate(loops)
