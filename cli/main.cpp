@@ -1,7 +1,9 @@
 // cvtmesh: the command line over the C++ API.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <exception>
+#include <iterator>
 #include <iostream>
 
 #include "commands.hpp"
@@ -23,9 +25,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    for (const cvtmesh::cli::Command& c : commands)
-      if (*c.app) return c.run();
-    return 2;
+    // require_subcommand(1): the parse has chosen exactly one.
+    const auto chosen = std::find_if(std::begin(commands), std::end(commands),
+                                     [](const cvtmesh::cli::Command& c) { return static_cast<bool>(*c.app); });
+    return chosen->run();
   } catch (const cvtmesh::InputError& e) {
     std::cerr << "cvtmesh: error: " << e.what() << "\n";
     return 2;
