@@ -86,34 +86,64 @@ void cubature_tet(const Field& field, const SimplexRule& rule, int p, const Vec3
   }
 }
 
-// An isotropic field, M = rho^(1/p) I (eq. 10 with D P = I): the integrand
-// |M (y - x_i)|_p^p = rho(y) sum_k (y - x_i)_k^p needs neither M nor its
-// root, and df/dy = p rho (y - x_i)^(p-1) + grad(rho) sum_k (y - x_i)_k^p.
-void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4],
-                            double vol, bool gradient, bool second, CellSums& sums, cell_motion::TetTerms& terms) {
+namespace {
+
+// The density at every cubature point, times |A (y - x_i)|_p^p for a frame
+// and magnitudes A sampled once per tetrahedron (Framed), or times
+// |y - x_i|_p^p for an isotropic field (A = I, no frame to move).
+template <bool Framed>
+void density_weighted_tet(const Field& field, const FieldJet* frame, const SimplexRule& rule, int p, const Vec3& xi,
+                          const Vec3 t[4], double vol, bool gradient, bool second, CellSums& sums,
+                          cell_motion::TetTerms& terms) {
   CellIntegrals& out = sums.out;
   thread_local std::vector<Vec3> points;
   thread_local std::vector<DensityJet> density;
   const std::size_t n = cubature_points(rule, t, points);
   density.resize(n);
   field.density_jets(points.data(), n, density.data(), gradient);
+  Vec3 q = Vec3::Zero();                              // dE_T/dc / |T|
+  Eigen::Array3d curvature = Eigen::Array3d::Zero();  // int p (p - 1) rho r^(p-2)
   for (std::size_t pt = 0; pt < n; ++pt) {
     const auto& l = rule.barycentric[pt];
     const Vec3& y = points[pt];
     const DensityJet& d = density[pt];
     const double w = vol * rule.weight[pt];
     const Vec3 dy = y - xi;
-    const Powers a = powers(dy.array(), p);
-    const double f = d.rho * a.sum;
+    Vec3 z = dy;  // r = A (y - x_i)
+    if constexpr (Framed) z = frame->value.M * dy;
+    const Powers r = powers(z.array(), p);
+    const double f = d.rho * r.sum;
     add_point(sums, w, f, d.rho, y, dy, second);
     if (!gradient) continue;
-    const Vec3 u = d.rho * a.r1.matrix();
-    out.gradient -= (w * p) * u;  // df/dx_i
-    out.hessian.diagonal() += (a.r2 * (w * p * (p - 1) * d.rho)).matrix();  // eq. (6)
-    const Vec3 g = p * u + a.sum * d.gradient;  // df/dy
+    Vec3 u = d.rho * r.r1.matrix();
+    if constexpr (Framed) u = d.rho * (frame->value.M.transpose() * r.r1.matrix());
+    out.gradient -= (w * p) * u;  // df/dx_i at fixed A
+    if constexpr (Framed) curvature += r.r2 * (w * p * (p - 1) * d.rho);
+    else out.hessian.diagonal() += (r.r2 * (w * p * (p - 1) * d.rho)).matrix();  // eq. (6)
+    const Vec3 g = p * u + r.sum * d.gradient;  // df/dy at fixed A
     terms.sum_f += rule.weight[pt] * f;
     for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule.weight[pt] * l[j]) * g;
+    if constexpr (Framed)
+      for (int m = 0; m < 3; ++m) q[m] += rule.weight[pt] * p * d.rho * (frame->dM[m] * dy).dot(r.r1.matrix());
   }
+  if constexpr (Framed) {
+    if (!gradient) return;
+    const Mat3& A = frame->value.M;
+    out.hessian.noalias() += A.transpose() * curvature.matrix().asDiagonal() * A;  // eq. (6)
+    const double kappa = (p + 3.0) / (p + 4.0);
+    terms.dfdy[0] += (1 - kappa) * q;
+    for (int j = 1; j < 4; ++j) terms.dfdy[j] += (kappa / 3) * q;
+  }
+}
+
+}  // namespace
+
+// An isotropic field, M = rho^(1/p) I (eq. 10 with D P = I): the integrand
+// |M (y - x_i)|_p^p = rho(y) sum_k (y - x_i)_k^p needs neither M nor its
+// root, and df/dy = p rho (y - x_i)^(p-1) + grad(rho) sum_k (y - x_i)_k^p.
+void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, const Vec3& xi, const Vec3 t[4],
+                            double vol, bool gradient, bool second, CellSums& sums, cell_motion::TetTerms& terms) {
+  density_weighted_tet<false>(field, nullptr, rule, p, xi, t, vol, gradient, second, sums, terms);
 }
 
 // A fan tetrahedron T = (x_i, a, b, d) under the frame and magnitudes
@@ -126,38 +156,7 @@ void cubature_tet_isotropic(const Field& field, const SimplexRule& rule, int p, 
 void frame_sampled_tet(const Field& field, const FieldJet& frame, const SimplexRule& rule, int p, const Vec3& xi,
                        const Vec3 t[4], double vol, bool gradient, bool second, CellSums& sums,
                        cell_motion::TetTerms& terms) {
-  CellIntegrals& out = sums.out;
-  thread_local std::vector<Vec3> points;
-  thread_local std::vector<DensityJet> density;
-  const std::size_t n = cubature_points(rule, t, points);
-  density.resize(n);
-  field.density_jets(points.data(), n, density.data(), gradient);
-  const Mat3& A = frame.value.M;
-  Vec3 q = Vec3::Zero();                                 // dE_T/dc / |T|
-  Eigen::Array3d curvature = Eigen::Array3d::Zero();  // int p (p - 1) rho r^(p-2)
-  for (std::size_t pt = 0; pt < n; ++pt) {
-    const auto& l = rule.barycentric[pt];
-    const Vec3& y = points[pt];
-    const DensityJet& d = density[pt];
-    const double w = vol * rule.weight[pt];
-    const Vec3 dy = y - xi;
-    const Powers r = powers((A * dy).array(), p);
-    const double f = d.rho * r.sum;
-    add_point(sums, w, f, d.rho, y, dy, second);
-    if (!gradient) continue;
-    const Vec3 u = d.rho * (A.transpose() * r.r1.matrix());
-    out.gradient -= (w * p) * u;  // df/dx_i at fixed A
-    curvature += r.r2 * (w * p * (p - 1) * d.rho);
-    const Vec3 g = p * u + r.sum * d.gradient;  // df/dy at fixed A
-    terms.sum_f += rule.weight[pt] * f;
-    for (int j = 0; j < 4; ++j) terms.dfdy[j] += (rule.weight[pt] * l[j]) * g;
-    for (int m = 0; m < 3; ++m) q[m] += rule.weight[pt] * p * d.rho * (frame.dM[m] * dy).dot(r.r1.matrix());
-  }
-  if (!gradient) return;
-  out.hessian.noalias() += A.transpose() * curvature.matrix().asDiagonal() * A;  // eq. (6)
-  const double kappa = (p + 3.0) / (p + 4.0);
-  terms.dfdy[0] += (1 - kappa) * q;
-  for (int j = 1; j < 4; ++j) terms.dfdy[j] += (kappa / 3) * q;
+  density_weighted_tet<true>(field, &frame, rule, p, xi, t, vol, gradient, second, sums, terms);
 }
 
 namespace {
