@@ -1,7 +1,8 @@
 // cvtmesh-bench ovt: the results of the OVT paper (Budninskiy et al. 2016)
 // that cvtmesh reproduces, at the defaults of `cvtmesh run --energy ovt`.
 // - Fig. 4: ||f - f_d||_L1 (= E_OVT) against N for g1, g2, g3 in the unit
-//   cube decays as N^(-2/3) (eq. 21): the fitted log-log slope.
+//   cube decays as N^(-2/3) (eq. 21): the fitted log-log slope, at each N
+//   as given (--no-refine).
 // - Fig. 10: in the unit ball, f = a^2 x^2 + y^2 + z^2 gives cells whose
 //   shape ratio (square root of the covariance's eigenvalue ratio) is a;
 //   the median over the interior cells.
@@ -48,6 +49,7 @@ nlohmann::json error_rates(const std::vector<int>& counts) {
       Options opt;
       opt.seeds = seeds;
       opt.quality_report = false;
+      opt.ovt.refine = false;  // the error at the N given, as the figure plots it
       const Result r = mesh(cube, f, opt);
       n.push_back(seeds);
       error.push_back(r.report.energy);
@@ -85,7 +87,7 @@ nlohmann::json aspect_ratios(int seeds) {
     opt.seeds = seeds;
     const Result r = mesh(ball, f, opt);
     const double m = median_interior_ratio(r);
-    out.push_back({{"function", name}, {"a", a}, {"median_interior_shape_ratio", m},
+    out.push_back({{"function", name}, {"a", a}, {"cells", r.report.cells}, {"median_interior_shape_ratio", m},
                    {"relative_error", std::abs(m - a) / a}, {"within_10_percent", std::abs(m - a) <= 0.1 * a},
                    {"status", to_string(r.report.status)}, {"wall_seconds", r.report.wall_seconds},
                    {"valid", r.report.valid}});

@@ -27,6 +27,7 @@ struct RunArgs {
               descent = "lbfgs", energy = "lp-cvt", function;
   double sizing = 0;
   int refine_to = 0;
+  bool no_refine = false;
   std::string out = "mesh.vtu", report, seeds_out, seeds_in, openfoam, tetgen = kSurfaceSwitches, dual_out;
   std::string seeds_per_region;
   int seeds = 1000, p = 2, threads = 0, max_iter = SolverOptions{}.max_iterations,
@@ -83,6 +84,9 @@ int run(RunArgs a, const CLI::App& cmd) {
   Options opt;
   if (a.sizing > 0) opt.ovt.sizing = [h = a.sizing](const Vec3&) { return h; };
   if (!ovt && cmd.count("--refine-to")) throw InputError("--refine-to is the ovt energy's: give --energy ovt");
+  if (!ovt && a.no_refine) throw InputError("--no-refine is the ovt energy's: give --energy ovt");
+  if (a.no_refine && cmd.count("--refine-to")) throw InputError("--no-refine and --refine-to exclude each other");
+  opt.ovt.refine = !a.no_refine;
   opt.ovt.max_seeds = a.refine_to;
   opt.method = parse_method(a.method);
   opt.seeds = a.seeds;
@@ -194,8 +198,10 @@ Command add_run_command(CLI::App& app) {
                       "g3 (x^2+y^2+z^4) | aspect:A (A^2x^2+y^2+z^2)");
   run_cmd->add_option("--sizing", ra.sizing, "ovt: cells of about this edge length everywhere (eq. 25)");
   run_cmd->add_option("--refine-to", ra.refine_to,
-                      "ovt: Algorithm 1, insert sites beside the cells that break a sampling condition, between "
-                      "rounds of 10 Lloyd iterations, up to this many seeds (starting from --seeds)");
+                      "ovt: Algorithm 1 (exact method, on by default) refines from --seeds until the sampling "
+                      "conditions hold, up to this many seeds (default 64 times --seeds)");
+  run_cmd->add_flag("--no-refine", ra.no_refine,
+                    "ovt: keep the --seeds asked for (no Algorithm 1 refinement; the conditions are only measured)");
   run_cmd->add_option("--dual-out", ra.dual_out,
                       "ovt: the dual triangulation of the seeds (the regular triangulation's connectivity) as a "
                       "tetrahedral VTU");

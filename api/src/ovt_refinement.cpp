@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/postprocess/build_mesh.hpp"
@@ -18,56 +19,106 @@ const std::vector<double>& array(const OvtQuality& q, const char* name) {
   throw std::logic_error(std::string("no OVT measure ") + name);
 }
 
+double median(std::vector<double> v) {
+  const auto middle = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), middle, v.end());
+  return *middle;
+}
+
 }  // namespace
 
-RefinementReport refine_ovt(std::vector<Vec3>& seeds, const Domain& domain, const OvtModel& model,
-                            const Field::Scalar& rho, int max_seeds, int max_rounds, int round_iterations) {
-  RefinementReport report;
-  const Region region = Region::voi(domain);
-  SolverOptions lloyd;
-  lloyd.lloyd_iterations = round_iterations;
-  lloyd.max_iterations = 0;
-  lloyd.warm_start_tolerance = 0;  // exactly round_iterations updates, as the paper's rounds
+SamplingVerdict judge_sampling(const PolyMesh& mesh, const OvtQuality& quality) {
+  const std::vector<double>& variation = array(quality, "hessian_variation");
+  const std::vector<double>& shape = array(quality, "metric_shape_ratio");
+  const std::vector<double>& volume = array(quality, "modified_volume");
+  const int cells = mesh.cell_count();
+  std::vector<char> on_wall(cells, 0);
+  for (int face = 0; face < mesh.face_count(); ++face)
+    if (mesh.neighbour[face] < 0) on_wall[mesh.owner[face]] = 1;
+  SamplingVerdict v;
+  if (cells == 0) return v;
+  const auto [smallest, largest] = std::minmax_element(volume.begin(), volume.end());
+  const double too_large = std::sqrt(OvtQuality::beta1) * median(volume);
+  std::vector<std::pair<double, int>> worst;  // how far beyond its worst condition (> 1: to split)
+  for (int c = 0; c < cells; ++c) {
+    const double g = variation[c] / OvtQuality::gamma, b0 = on_wall[c] ? 0.0 : shape[c] / OvtQuality::beta0,
+                 b1 = volume[c] / too_large;
+    v.hessian_variation += variation[c] > OvtQuality::gamma;
+    v.metric_shape += b0 > 1;
+    v.modified_volume += volume[c] > OvtQuality::beta1 * *smallest;
+    const double w = std::max({g, b0, b1});
+    if (w > 1) worst.emplace_back(-w, mesh.cell_seed[c]);
+  }
+  std::sort(worst.begin(), worst.end());
+  for (const auto& [badness, seed] : worst) v.split.push_back(seed);
+  std::vector<std::pair<double, int>> varied;
+  for (int c = 0; c < cells; ++c) varied.emplace_back(-variation[c], mesh.cell_seed[c]);
+  std::sort(varied.begin(), varied.end());
+  for (const auto& [minus, seed] : varied) v.by_variation.push_back(seed);
+  v.worst_variation = -varied.front().first / OvtQuality::gamma;
+  v.hold = v.hessian_variation == 0 && v.metric_shape == 0 && *largest <= OvtQuality::beta1 * *smallest;
+  return v;
+}
+
+std::vector<int> converged_splits(const SamplingVerdict& verdict, int seeds, double max_growth) {
+  std::vector<int> split = verdict.split;
+  if (verdict.hessian_variation == 0) return split;
+  const double grow = std::min(std::pow(verdict.worst_variation, 3) - 1, max_growth);
+  const auto wanted = std::min(verdict.by_variation.size(), static_cast<std::size_t>(std::ceil(grow * seeds)));
+  std::vector<char> chosen(static_cast<std::size_t>(seeds), 0);
+  for (int i : split) chosen[i] = 1;
+  for (std::size_t k = 0; k < wanted; ++k)
+    if (!chosen[verdict.by_variation[k]]) chosen[verdict.by_variation[k]] = 1, split.push_back(verdict.by_variation[k]);
+  return split;
+}
+
+int insert_sites(std::vector<Vec3>& seeds, const std::vector<int>& split, const Domain& domain, const OvtModel& model,
+                 int room) {
   const auto shape = model.at(2, Derivatives::None, Moments::Second);
-  for (int round = 0; round < max_rounds; ++round) {
-    seeds = optimise(std::move(seeds), region, model, lloyd).seeds;
+  const Evaluation ev = evaluate(Region::voi(domain), *shape, seeds);
+  const std::size_t before = seeds.size();
+  for (const int i : split) {
+    if (static_cast<int>(seeds.size() - before) >= room) break;
+    // Half a standard deviation from the seed along the cell's longest axis:
+    // the next round's iterations split the cell between the two sites.
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(ev.cell[i].covariance);
+    const Vec3 axis = eig.eigenvectors().col(2) * std::sqrt(std::max(eig.eigenvalues()[2], 0.0));
+    for (const Vec3& y : {Vec3(seeds[i] + 0.5 * axis), Vec3(seeds[i] - 0.5 * axis)})
+      if (domain.locate(y) >= 0) {  // a boundary cell's other side may be outside the VOI
+        seeds.push_back(y);
+        break;
+      }
+  }
+  return static_cast<int>(seeds.size() - before);
+}
+
+bool refine_ovt(std::vector<Vec3>& seeds, const Domain& domain, const OvtModel& model, const Field::Scalar& rho,
+                const SolverOptions& solver, int max_seeds, RefinementSummary& report, int round_iterations) {
+  constexpr double round_end = 0.01;
+  const Region region = Region::voi(domain);
+  SolverOptions round = solver;
+  // Exactly round_iterations steps of the descent: the paper's rounds are
+  // Lloyd's, L-BFGS settles the splits with fewer insertions (README).
+  round.lloyd_iterations = 0;
+  round.max_iterations = round_iterations;
+  round.energy_tolerance = 0;
+  round.gradient_tolerance = 0;
+  round.tolerance = std::numeric_limits<double>::min();
+  while (static_cast<int>(seeds.size()) < max_seeds) {
+    SolveResult solved = optimise(std::move(seeds), region, model, round);
+    seeds = std::move(solved.seeds);
     ++report.rounds;
+    if (solved.status == Termination::Stopped || solved.status == Termination::TimeLimit) return false;
     const PolyMesh mesh = build_mesh(region, seeds, {}, model.power_sites(seeds));
     const MeshCheck check = check_mesh(mesh, -1);
-    const OvtQuality q = assess_ovt_quality(mesh, seeds, check.cell_volume, model.function(), domain, rho);
-    const std::vector<double>& variation = array(q, "hessian_variation");
-    const std::vector<double>& metric_shape = array(q, "metric_shape_ratio");
-    const std::vector<double>& volume = array(q, "modified_volume");
-    const double smallest = *std::min_element(volume.begin(), volume.end());
-    // How far each cell is beyond its worst condition (> 1: it offends).
-    std::vector<std::pair<double, int>> offenders;
-    for (int c = 0; c < mesh.cell_count(); ++c) {
-      const double worst = std::max({variation[c] / OvtQuality::gamma, metric_shape[c] / OvtQuality::beta0,
-                                     volume[c] / (OvtQuality::beta1 * smallest)});
-      if (worst > 1) offenders.emplace_back(-worst, mesh.cell_seed[c]);
-    }
-    report.conditions_hold = offenders.empty();
-    const int room = max_seeds - static_cast<int>(seeds.size());
-    if (offenders.empty() || room <= 0) break;
-    std::sort(offenders.begin(), offenders.end());
-    if (static_cast<int>(offenders.size()) > room) offenders.resize(room);
-    // The new site: half a standard deviation from the seed along the cell's
-    // longest axis, so that the next round's Lloyd iterations split the cell.
-    const Evaluation ev = evaluate(region, *shape, seeds);
-    const int before = static_cast<int>(seeds.size());
-    for (const auto& [badness, i] : offenders) {
-      const Eigen::SelfAdjointEigenSolver<Mat3> eig(ev.cell[i].covariance);
-      const Vec3 axis = eig.eigenvectors().col(2) * std::sqrt(std::max(eig.eigenvalues()[2], 0.0));
-      for (const Vec3& y : {Vec3(seeds[i] + 0.5 * axis), Vec3(seeds[i] - 0.5 * axis)})
-        if (domain.locate(y) >= 0) {  // a boundary cell's other side may be outside the VOI
-          seeds.push_back(y);
-          break;
-        }
-    }
-    report.inserted += static_cast<int>(seeds.size()) - before;
-    if (static_cast<int>(seeds.size()) == before) break;
+    const SamplingVerdict v =
+        judge_sampling(mesh, assess_ovt_quality(mesh, seeds, check.cell_volume, model.function(), domain, rho));
+    if (static_cast<double>(v.split.size()) < round_end * static_cast<double>(seeds.size())) return true;
+    const int added = insert_sites(seeds, v.split, domain, model, max_seeds - static_cast<int>(seeds.size()));
+    report.inserted += added;
+    if (added == 0) return true;
   }
-  return report;
+  return true;
 }
 
 }  // namespace cvtmesh

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "cvtmesh/cvtmesh.hpp"
@@ -347,7 +348,7 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
     throw InputError("the ovt energy has no power p: p must be 2 (got " + std::to_string(options.solver.p) + ")");
   if (options.ovt.density && options.ovt.sizing)
     throw InputError("ovt: a density modulation and a sizing field exclude each other (eq. 25 sets the density)");
-  Options largest = options;  // refinement may grow the seeds to max_seeds
+  Options largest = options;  // refinement may grow the seeds to the budget asked for
   largest.seeds = std::max(options.seeds, options.ovt.max_seeds);
   check_memory(domain, largest);
   check_convexity(f, domain);
@@ -360,34 +361,87 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
   const WithFalloff with_falloff = [&f, rho](const Field&, const Field::Scalar& factor) {
     return std::make_unique<OvtModel>(f, [rho, factor](const Vec3& y) { return (rho ? rho(y) : 1.0) * factor(y); });
   };
+  const auto quality_of = [&](const Result& r) {
+    return assess_ovt_quality(r.mesh, r.seeds, check_mesh(r.mesh, -1).cell_volume, f, domain, rho);
+  };
+  const auto finish = [&](Result out, const RefinementSummary* refinement) {
+    out.report.field = f.name();
+    if (refinement) out.report.refinement = *refinement;
+    out.dual_tetrahedra = ovt_dual_triangulation(f, out.seeds, Region::voi(domain));
+    if (options.quality_report) {
+      OvtQuality q = quality_of(out);
+      for (CellArray& a : q.cell_data) out.cell_data.push_back(std::move(a));
+      q.cell_data.clear();
+      out.report.ovt_quality = std::move(q);
+    }
+    return out;
+  };
+  const bool refine = options.ovt.refine && options.method == Method::Exact;
+  if (options.ovt.max_seeds > 0 && !refine)
+    throw InputError("ovt refinement (Algorithm 1) runs with the exact method");
+  if (!refine)
+    return finish(run_pipeline(domain, {Part{&domain, &model, options.seeds}}, nullptr, sizes, nullptr, with_falloff, options),
+                  nullptr);
+  // Algorithm 1: refinement rounds, then the solve to convergence, until the
+  // converged mesh meets the sampling conditions. The descent can leave a few
+  // cells beyond a threshold at any N (a local minimum, or the optimum's
+  // spread of the sites inserted beside them): it also ends when a converged
+  // solve does not halve the offenders of the one before.
+  const int budget = options.ovt.max_seeds > 0 ? options.ovt.max_seeds : OvtOptions::default_budget(options.seeds);
+  if (budget < options.seeds)
+    throw InputError("ovt refinement: the largest number of seeds (" + std::to_string(budget) +
+                     ") is below the number to start from (" + std::to_string(options.seeds) + ")");
   Options refined = options;
-  RefinementReport refinement;
-  if (options.ovt.max_seeds > 0) {
-    if (options.method != Method::Exact) throw InputError("ovt refinement (Algorithm 1) runs with the exact method");
-    if (options.ovt.max_seeds < options.seeds)
-      throw InputError("ovt refinement: the largest number of seeds (" + std::to_string(options.ovt.max_seeds) +
-                       ") is below the number to start from (" + std::to_string(options.seeds) + ")");
+  if (refined.initial_seeds.empty()) {
     const ThreadLimit limit(options.threads);
-    if (refined.initial_seeds.empty())
-      refined.initial_seeds = sample_seeds(domain, sizes, options.seeds, options.random_seed);
-    refinement = refine_ovt(refined.initial_seeds, domain, model, rho, options.ovt.max_seeds);
+    refined.initial_seeds = sample_seeds(domain, sizes, options.seeds, options.random_seed);
+  }
+  // The rounds report progress and keep the time limit like the solves.
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  SolverOptions rounds = options.solver;
+  if (options.time_limit > 0)
+    rounds.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(options.time_limit));
+  if (options.on_progress)
+    rounds.on_iteration = [&](const IterationRecord& r) {
+      if (options.solver.on_iteration && !options.solver.on_iteration(r)) return false;
+      Progress p;
+      p.seconds = elapsed();
+      p.energy = r.energy;
+      p.iteration = &r;
+      return options.on_progress(p);
+    };
+  RefinementSummary summary;
+  std::size_t offenders = std::numeric_limits<std::size_t>::max();
+  for (;;) {
+    bool rounds_ended = true;
+    {
+      const ThreadLimit limit(options.threads);
+      rounds_ended = refine_ovt(refined.initial_seeds, domain, model, rho, rounds, budget, summary);
+    }
     refined.seeds = static_cast<int>(refined.initial_seeds.size());
+    check_memory(domain, refined);
+    // Stopped or out of time in a round: the solve below stops after its first
+    // iteration too, and the mesh is that of those seeds.
+    if (options.time_limit > 0) refined.time_limit = std::max(options.time_limit - elapsed(), 1e-9);
+    Result out = run_pipeline(domain, {Part{&domain, &model, refined.seeds}}, nullptr, sizes, nullptr, with_falloff, refined);
+    ++summary.converged_solves;
+    const SamplingVerdict v = judge_sampling(out.mesh, quality_of(out));
+    summary.conditions_hold = v.hold;
+    summary.over_gamma = v.hessian_variation;
+    summary.over_beta0 = v.metric_shape;
+    const int room = budget - static_cast<int>(out.seeds.size());
+    summary.end = v.hold                                           ? "conditions_hold"
+                  : !rounds_ended || out.report.status != Termination::Converged ? "not_converged"
+                  : room <= 0                                    ? "budget"
+                  : 2 * v.split.size() > offenders || v.split.empty() ? "no_progress"
+                                                                 : "";
+    if (!summary.end.empty()) return finish(std::move(out), &summary);
+    offenders = v.split.size();
+    refined.initial_seeds = out.seeds;
+    summary.inserted += insert_sites(refined.initial_seeds, converged_splits(v, static_cast<int>(out.seeds.size())), domain, model, room);
   }
-  Result out = run_pipeline(domain, {Part{&domain, &model, refined.seeds}}, nullptr, sizes, nullptr, with_falloff, refined);
-  out.report.field = f.name();
-  out.report.refinement_rounds = refinement.rounds;
-  out.report.refinement_inserted = refinement.inserted;
-  out.report.refinement_conditions_hold = refinement.conditions_hold;
-  out.dual_tetrahedra = ovt_dual_triangulation(f, out.seeds, Region::voi(domain));
-  if (options.quality_report) {
-    const auto volume = std::find_if(out.cell_data.begin(), out.cell_data.end(),
-                                     [](const CellArray& a) { return a.name == "volume"; });
-    OvtQuality q = assess_ovt_quality(out.mesh, out.seeds, volume->value, f, domain, rho);
-    for (CellArray& a : q.cell_data) out.cell_data.push_back(std::move(a));
-    q.cell_data.clear();
-    out.report.ovt_quality = std::move(q);
-  }
-  return out;
 }
 
 }  // namespace cvtmesh

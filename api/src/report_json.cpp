@@ -55,9 +55,11 @@ std::string report_json(const Report& r) {
                                  {"counts", h.counts}};
     j["ovt_quality"] = o;
   }
-  if (r.refinement_rounds > 0) {
-    j["refinement"] = {{"rounds", r.refinement_rounds}, {"inserted_seeds", r.refinement_inserted},
-                       {"conditions_hold", r.refinement_conditions_hold}};
+  if (r.refinement) {
+    const RefinementSummary& f = *r.refinement;
+    j["refinement"] = {{"rounds", f.rounds}, {"converged_solves", f.converged_solves}, {"inserted_seeds", f.inserted},
+                       {"end", f.end}, {"conditions_hold", f.conditions_hold}, {"cells_over_gamma", f.over_gamma},
+                       {"interior_cells_over_beta0", f.over_beta0}};
   }
   j["grad_norm"] = stats(r.grad_norm);
   j["shape_ratio"] = stats(r.shape_ratio);

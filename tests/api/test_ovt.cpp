@@ -2,6 +2,7 @@
 // valid meshes of power cells that follow the Hessian of f.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <chrono>
 #include <iomanip>
 
 #include "cvtmesh/cvtmesh.hpp"
@@ -34,7 +35,7 @@ void check_converged_valid(const Result& r, const Domain& d, int seeds) {
   CHECK(r.report.status == Termination::Converged);
   CHECK(r.report.valid);
   CHECK(r.report.energy_model == "ovt");
-  CHECK(r.report.cells == seeds);
+  CHECK(r.report.cells == seeds + (r.report.refinement ? r.report.refinement->inserted : 0));
   CHECK(r.report.cells_volume == Approx(d.volume()).epsilon(1e-9));
   const auto& h = r.report.history;
   for (std::size_t k = 1; k < h.size(); ++k)
@@ -43,12 +44,15 @@ void check_converged_valid(const Result& r, const Domain& d, int seeds) {
 
 }  // namespace
 
-TEST_CASE("OVT regression: g2 in the box and aspect:4 in the torus at the defaults, N = 500") {
+TEST_CASE("OVT regression: g2 in the box with N kept, aspect:4 in the torus at the defaults, N = 500") {
   Options opt;
   opt.seeds = 500;
+  opt.ovt.refine = false;  // g2's Hessian variation would refine to some 20,000 cells
   const Domain box = load_domain("box");
   const Result b = mesh(box, make_convex_function("g2", box), opt);
   check_converged_valid(b, box, 500);
+  CHECK_FALSE(b.report.refinement);
+  opt.ovt.refine = true;
   const Domain torus = load_domain("torus");
   const Result t = mesh(torus, make_convex_function("aspect:4", torus), opt);
   check_converged_valid(t, torus, 500);
@@ -62,6 +66,7 @@ TEST_CASE("OVT: the sampling conditions are measured per cell and histogrammed (
   const Domain box = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 3000);
   Options opt;
   opt.seeds = 800;
+  opt.ovt.refine = false;
   const Result r = mesh(box, make_convex_function("g2", box), opt);
   REQUIRE(r.report.ovt_quality);
   const OvtQuality& q = *r.report.ovt_quality;
@@ -89,22 +94,66 @@ TEST_CASE("OVT: the sampling conditions are measured per cell and histogrammed (
   CHECK_FALSE(mesh(box, make_convex_function("g1", box), opt).report.ovt_quality);
 }
 
-TEST_CASE("OVT refinement (Algorithm 1) inserts sites beside the cells that break a condition, up to the budget") {
+TEST_CASE("OVT refinement (Algorithm 1, the default) ends when the converged mesh meets the sampling conditions") {
+  // A quadratic f: no Hessian variation; the rounds split the interior cells
+  // that are not round in the metric, the converged mesh has none left.
+  for (const auto& [domain, function] : {std::pair<std::string, std::string>{"box", "g1"}, {"torus", "aspect:4"}}) {
+    INFO(function << " in the " << domain);
+    const Domain voi = load_domain(domain);
+    Options opt;
+    opt.seeds = 600;
+    const Result r = mesh(voi, make_convex_function(function, voi), opt);
+    REQUIRE(r.report.refinement);
+    const RefinementSummary& s = *r.report.refinement;
+    CHECK(s.end == "conditions_hold");
+    CHECK(s.conditions_hold);
+    CHECK(s.rounds >= 1);
+    CHECK(s.converged_solves >= 1);
+    CHECK(s.inserted > 0);
+    CHECK(s.over_gamma == 0);
+    CHECK(s.over_beta0 == 0);
+    check_converged_valid(r, voi, 600);
+    // Judged independently on the written cell data: every interior cell
+    // within beta_0, the modified volumes within beta_1 of each other.
+    const std::vector<double> shape = interior(r, "metric_shape_ratio");
+    CHECK(*std::max_element(shape.begin(), shape.end()) <= OvtQuality::beta0);
+    CHECK(r.report.ovt_quality->volume_spread <= OvtQuality::beta1);
+  }
+}
+
+TEST_CASE("OVT refinement: g2's Hessian variation spends a small budget; misuse rejected by name") {
   const Domain box = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 3000);
   const ConvexFunction g2 = make_convex_function("g2", box);
   Options opt;
   opt.seeds = 200;
+  opt.ovt.refine = false;
   const Result start = mesh(box, g2, opt);
+  opt.ovt.refine = true;
   opt.ovt.max_seeds = 1500;
   const Result r = mesh(box, g2, opt);
-  // g2's Hessian varies too much for gamma = 5% at 1,500 cells: the budget is spent.
-  CHECK(r.report.refinement_rounds >= 1);
-  CHECK(r.report.refinement_inserted == 1300);
-  CHECK_FALSE(r.report.refinement_conditions_hold);
-  check_converged_valid(r, box, 1500);
+  REQUIRE(r.report.refinement);
+  CHECK(r.report.refinement->end == "budget");
+  CHECK(r.report.refinement->inserted == 1300);
+  CHECK_FALSE(r.report.refinement->conditions_hold);
+  CHECK(r.report.refinement->over_gamma > 0);
+  check_converged_valid(r, box, 200);
+  CHECK(r.report.cells == 1500);
   // Smaller cells vary less (0.33 to 0.17 of the domain's variation here).
   CHECK(r.report.ovt_quality->histograms[0].mean < 0.6 * start.report.ovt_quality->histograms[0].mean);
   CHECK(r.report.ovt_quality->volume_spread < OvtQuality::beta1);
+  // A time limit holds through the rounds: the run ends with the seeds reached.
+  opt.ovt.max_seeds = 0;
+  opt.time_limit = 1;
+  const auto begin = std::chrono::steady_clock::now();
+  const Result timed = mesh(box, g2, opt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  INFO("wall time " << wall << " s");
+  CHECK(timed.report.status == Termination::TimeLimit);
+  REQUIRE(timed.report.refinement);
+  CHECK(timed.report.refinement->end == "not_converged");
+  CHECK(timed.report.valid);
+  CHECK(wall < 15);
+  opt.time_limit = 0;
   opt.ovt.max_seeds = 100;
   CHECK_THROWS_WITH(mesh(box, g2, opt), Catch::Contains("is below the number to start from"));
   opt.ovt.max_seeds = 1000;
@@ -118,9 +167,12 @@ TEST_CASE("OVT by the hierarchical method: every leaf and merge converged, the e
   Options opt;
   opt.seeds = 1200;
   opt.hierarchical.leaf_seeds = 300;
+  opt.ovt.refine = false;  // the same N for both
   const Result exact = mesh(torus, f, opt);
   opt.method = Method::Hierarchical;
+  opt.ovt.refine = true;  // the default: the hierarchical method keeps N
   const Result h = mesh(torus, f, opt);
+  CHECK_FALSE(h.report.refinement);
   check_converged_valid(h, torus, 1200);
   CHECK(h.report.leaves >= 4);
   CHECK(h.report.merges == h.report.leaves - 1);
@@ -140,8 +192,11 @@ TEST_CASE("OVT: the same mesh for 1 and 2 threads") {
   const Domain cube = make_cube_grid(4);
   Options opt;
   opt.seeds = 300;
+  opt.ovt.max_seeds = 450;  // Algorithm 1's rounds and splits too
   const ConvexFunction f = make_convex_function("g2", cube);
   const auto [one, two] = test::run_on_one_and_two_threads(cube, f, opt);
+  REQUIRE(one.report.refinement);
+  CHECK(one.report.refinement->inserted > 0);
   REQUIRE(one.seeds.size() == two.seeds.size());
   for (std::size_t i = 0; i < one.seeds.size(); ++i) CHECK(one.seeds[i] == two.seeds[i]);
   CHECK(one.mesh.face_points == two.mesh.face_points);
@@ -156,6 +211,7 @@ TEST_CASE("OVT: a constant sizing field evens out the cell volumes that the Hess
   const ConvexFunction f = make_convex_function("g2", box);
   Options opt;
   opt.seeds = 1500;
+  opt.ovt.refine = false;
   auto spread = [&](const Result& r) {
     const std::vector<double> v = interior(r, "volume");
     return quantile(v, 0.9) / quantile(v, 0.1);

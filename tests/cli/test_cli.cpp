@@ -177,8 +177,14 @@ TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejec
   const Outcome o = run("run --quiet --energy ovt --function aspect:4 --domain torus --seeds 300 --out " + mesh +
                         " --report " + report + " --dual-out " + dual);
   REQUIRE(o.code == 0);
-  CHECK(o.out.find("exact: 300 cells") != std::string::npos);
   const std::string json = slurp(report);
+  // Algorithm 1 by default: the sites inserted are in the report.
+  CHECK(json.find("\"end\": \"conditions_hold\"") != std::string::npos);
+  CHECK(json.find("\"inserted_seeds\": 0") == std::string::npos);
+  CHECK(o.out.find("exact: 300 cells") == std::string::npos);
+  const Outcome kept = run("run --quiet --energy ovt --function aspect:4 --domain torus --seeds 300 --no-refine --out \"\"");
+  CHECK(kept.code == 0);
+  CHECK(kept.out.find("exact: 300 cells") != std::string::npos);
   CHECK(json.find("\"energy_model\": \"ovt\"") != std::string::npos);
   CHECK(json.find("\"field\": \"aspect:4\"") != std::string::npos);
   CHECK(json.find("\"status\": \"converged\"") != std::string::npos);
@@ -199,6 +205,8 @@ TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejec
   check_rejected("--energy ovt --function g1 --sizing -1", "--sizing must be a positive length");
   check_rejected("--sizing 0.1", "--sizing is the ovt energy's");
   check_rejected("--refine-to 2000", "--refine-to is the ovt energy's");
+  check_rejected("--no-refine", "--no-refine is the ovt energy's");
+  check_rejected("--energy ovt --function g1 --no-refine --refine-to 2000", "--no-refine and --refine-to exclude each other");
   check_rejected("--energy ovt --function g1 --seeds 500 --refine-to 100", "is below the number to start from");
   check_rejected("--energy power", "--energy must be lp-cvt or ovt");
 }
@@ -257,7 +265,7 @@ TEST_CASE("--help documents every option") {
   CHECK(o.code == 0);
   for (const char* opt : {"--case", "--domain", "--field", "--seeds", "--p", "--method", "--threads", "--seed",
                           "--max-iter", "--out", "--report", "--seeds-out", "--quiet", "--boundary-skewness",
-                          "--feature-angle", "--no-quality", "--write-invalid", "--energy", "--function", "--sizing", "--dual-out", "--refine-to", "--seeds-per-region", "--merge-band", "test5-constant", "BD", "test3", "strata", "well"})
+                          "--feature-angle", "--no-quality", "--write-invalid", "--energy", "--function", "--sizing", "--dual-out", "--refine-to", "--no-refine", "--seeds-per-region", "--merge-band", "test5-constant", "BD", "test3", "strata", "well"})
     CHECK(o.out.find(opt) != std::string::npos);
 }
 

@@ -12,6 +12,7 @@
 //   cvtmesh::ConvexFunction f = cvtmesh::make_convex_function("g1", voi);
 //   cvtmesh::Result r = cvtmesh::mesh(voi, f, opt);
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -73,11 +74,29 @@ struct OvtOptions {
   /// A sizing field h: cells of volume about h^3, through rho of eq. (25)
   /// (empty: the sizes that f's Hessian gives, eq. 20). Excludes density.
   Field::Scalar sizing;
-  /// Algorithm 1 (exact method): from Options::seeds, rounds of 10 Lloyd
+  /// Algorithm 1 (exact method): from Options::seeds, rounds of 10 descent
   /// iterations alternate with a site inserted beside every cell that breaks
-  /// a sampling condition, up to this many seeds; then the usual solve.
-  /// 0 (default): the N seeds asked for, conditions only measured.
+  /// a sampling condition; then the solve to convergence, and again while the
+  /// converged mesh breaks one, up to max_seeds. Off: the N seeds asked for,
+  /// the conditions only measured. The hierarchical method keeps N.
+  bool refine = true;
+  /// The most seeds refinement may reach; 0: default_budget(Options::seeds).
   int max_seeds = 0;
+  static int default_budget(int seeds) { return static_cast<int>(std::min<long long>(64LL * seeds, 50000000)); }
+};
+
+/// How Algorithm 1 ended (Report::refinement).
+struct RefinementSummary {
+  int rounds = 0;            ///< of 10 descent iterations, each followed by splits
+  int converged_solves = 0;  ///< solves to convergence, each followed by a judgement
+  int inserted = 0;          ///< sites inserted in all
+  /// conditions_hold: the converged mesh meets conditions 2-4 | no_progress:
+  /// a converged solve left more than half the offenders of the one before |
+  /// budget: max_seeds reached | not_converged: a solve ended otherwise
+  std::string end;
+  bool conditions_hold = false;
+  /// The converged mesh's cells beyond gamma (all cells) and beta_0 (interior cells).
+  int over_gamma = 0, over_beta0 = 0;
 };
 
 /// The hierarchical method's own settings (IV-D).
@@ -174,10 +193,8 @@ struct Report {
   /// OVT with the quality report: its sampling conditions (ovt_quality.hpp),
   /// without the per-cell arrays (those are in Result::cell_data).
   std::optional<OvtQuality> ovt_quality;
-  /// OVT with refinement (OvtOptions::max_seeds): rounds, sites inserted,
-  /// and whether the last round found every cell within the conditions.
-  int refinement_rounds = 0, refinement_inserted = 0;
-  bool refinement_conditions_hold = false;
+  /// OVT by Algorithm 1 (OvtOptions::refine, exact method).
+  std::optional<RefinementSummary> refinement;
   CleanReport cleaning;
   // Hierarchical method only:
   int leaves = 0, merges = 0, junction_seeds = 0, removed_seeds = 0, bounding_box_seeds = 0;
