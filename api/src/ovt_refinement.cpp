@@ -25,8 +25,22 @@ double median(std::vector<double> v) {
   return *middle;
 }
 
-}  // namespace
+// The sampling conditions of section 3.3 judged on a mesh.
+struct SamplingVerdict {
+  bool hold = false;              // conditions 2-4 hold (3 on the interior cells)
+  std::vector<int> split;         // the seeds of the cells to split, the worst first
+  std::vector<int> by_variation;  // every cell's seed, the largest Hessian variation first
+  double worst_variation = 0;     // the largest variation over gamma
+  int hessian_variation = 0, metric_shape = 0;  // cells beyond gamma, interior cells beyond beta_0
+};
 
+// Condition 2 on every cell (variation <= gamma). Condition 3 on the cells
+// with no face on the VOI's boundary: a cell cut by a wall is not round at
+// any size (half a truncated octahedron, the optimal cell, has a ratio of
+// 1.78 against beta_0 = 1.6), so splitting it cannot meet the condition.
+// Condition 4 (max / min of the modified volumes <= beta_1): inserting sites
+// only shrinks cells, so the cells split are those above sqrt(beta_1) times
+// the median; cells too small are left to the optimisation.
 SamplingVerdict judge_sampling(const PolyMesh& mesh, const OvtQuality& quality) {
   const std::vector<double>& variation = array(quality, "hessian_variation");
   const std::vector<double>& shape = array(quality, "metric_shape_ratio");
@@ -45,7 +59,6 @@ SamplingVerdict judge_sampling(const PolyMesh& mesh, const OvtQuality& quality) 
                  b1 = volume[c] / too_large;
     v.hessian_variation += variation[c] > OvtQuality::gamma;
     v.metric_shape += b0 > 1;
-    v.modified_volume += volume[c] > OvtQuality::beta1 * *smallest;
     const double w = std::max({g, b0, b1});
     if (w > 1) worst.emplace_back(-w, mesh.cell_seed[c]);
   }
@@ -60,7 +73,13 @@ SamplingVerdict judge_sampling(const PolyMesh& mesh, const OvtQuality& quality) 
   return v;
 }
 
-std::vector<int> converged_splits(const SamplingVerdict& verdict, int seeds, double max_growth) {
+// The cells to split after a solve to convergence: the offenders and, where
+// condition 2 fails, as many cells of the largest variation as make N grow
+// by (worst_variation^3 - 1), at most by half: the converged descent spreads
+// inserted sites over the VOI, and a cell's variation scales as N^(-1/3);
+// the bound keeps one outlying cell from overshooting.
+std::vector<int> converged_splits(const SamplingVerdict& verdict, int seeds) {
+  constexpr double max_growth = 0.5;
   std::vector<int> split = verdict.split;
   if (verdict.hessian_variation == 0) return split;
   const double grow = std::min(std::pow(verdict.worst_variation, 3) - 1, max_growth);
@@ -72,6 +91,7 @@ std::vector<int> converged_splits(const SamplingVerdict& verdict, int seeds, dou
   return split;
 }
 
+// Sites inserted beside the cells of `split`, at most `room`.
 int insert_sites(std::vector<Vec3>& seeds, const std::vector<int>& split, const Domain& domain, const OvtModel& model,
                  int room) {
   const auto shape = model.at(2, Derivatives::None, Moments::Second);
@@ -92,8 +112,14 @@ int insert_sites(std::vector<Vec3>& seeds, const std::vector<int>& split, const 
   return static_cast<int>(seeds.size() - before);
 }
 
-bool refine_ovt(std::vector<Vec3>& seeds, const Domain& domain, const OvtModel& model, const Field::Scalar& rho,
-                const SolverOptions& solver, int max_seeds, RefinementSummary& report, int round_iterations) {
+// Rounds of `round_iterations` descent iterations, each followed by the
+// insertion of one site beside every cell to split, until a round splits
+// fewer than 1% of the cells (what is left is the disturbance of the last
+// splits, which the solve to convergence settles) or max_seeds are reached.
+// False if the solver's callback or deadline ended a round.
+bool refinement_rounds(std::vector<Vec3>& seeds, const Domain& domain, const OvtModel& model, const Field::Scalar& rho,
+                       const SolverOptions& solver, int max_seeds, RefinementSummary& report) {
+  constexpr int round_iterations = 10;
   constexpr double round_end = 0.01;
   const Region region = Region::voi(domain);
   SolverOptions round = solver;
@@ -119,6 +145,40 @@ bool refine_ovt(std::vector<Vec3>& seeds, const Domain& domain, const OvtModel& 
     if (added == 0) return true;
   }
   return true;
+}
+
+}  // namespace
+
+Result refine_ovt(std::vector<Vec3> seeds, const Domain& domain, const OvtModel& model, const Field::Scalar& rho,
+                  const SolverOptions& rounds, int budget, const ConvergedSolve& solve, RefinementSummary& summary,
+                  OvtQuality& quality) {
+  // The descent can leave a few cells beyond a threshold at any N (a local
+  // minimum, or the optimum's spread of the sites inserted beside them):
+  // the loop also ends when a converged solve does not halve the offenders.
+  std::size_t offenders = std::numeric_limits<std::size_t>::max();
+  for (;;) {
+    const bool rounds_ended = refinement_rounds(seeds, domain, model, rho, rounds, budget, summary);
+    Result out = solve(std::move(seeds));
+    ++summary.converged_solves;
+    quality = assess_ovt_quality(out.mesh, out.seeds, check_mesh(out.mesh, -1).cell_volume, model.function(), domain, rho);
+    const SamplingVerdict v = judge_sampling(out.mesh, quality);
+    summary.conditions_hold = v.hold;
+    summary.over_gamma = v.hessian_variation;
+    summary.over_beta0 = v.metric_shape;
+    const int room = budget - static_cast<int>(out.seeds.size());
+    if (v.hold)
+      summary.end = "conditions_hold";
+    else if (!rounds_ended || out.report.status != Termination::Converged)
+      summary.end = "not_converged";
+    else if (room <= 0)
+      summary.end = "budget";
+    else if (v.split.empty() || 2 * v.split.size() > offenders)
+      summary.end = "no_progress";
+    if (!summary.end.empty()) return out;
+    offenders = v.split.size();
+    seeds = out.seeds;
+    summary.inserted += insert_sites(seeds, converged_splits(v, static_cast<int>(seeds.size())), domain, model, room);
+  }
 }
 
 }  // namespace cvtmesh

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <random>
 
 #include "cvtmesh/cvtmesh.hpp"
@@ -136,24 +135,32 @@ struct Part {
 // Lp field of the cells' metric (hierarchical_seeds), null for OVT. `regions`:
 // the VOI's regions, one part each, meshed region by region (else null, and
 // one part: the whole VOI).
+// The run's solver options with its time limit as a deadline from `start`
+// and, if `progress`, its progress callback after every iteration.
+SolverOptions timed_solver(const Options& options, std::chrono::steady_clock::time_point start, bool progress) {
+  SolverOptions solver = options.solver;
+  if (options.on_progress && progress)
+    solver.on_iteration = [&options, start](const IterationRecord& r) {
+      if (options.solver.on_iteration && !options.solver.on_iteration(r)) return false;
+      Progress p;
+      p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      p.energy = r.energy;
+      p.iteration = &r;
+      return options.on_progress(p);
+    };
+  if (options.time_limit > 0)
+    solver.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(options.time_limit));
+  return solver;
+}
+
 Result run_pipeline(const Domain& domain, const std::vector<Part>& parts, const std::vector<SubDomain>* regions,
                     const Field& sizes, const Field* shapes, const WithFalloff& with_falloff, const Options& options) {
   const ThreadLimit limit(options.threads);
   const auto start = std::chrono::steady_clock::now();
   Options timed = options;
   const bool whole_voi = options.method != Method::Hierarchical;  // one solve over the VOI
-  if (options.on_progress && whole_voi)
-    timed.solver.on_iteration = [&options](const IterationRecord& r) {
-      if (options.solver.on_iteration && !options.solver.on_iteration(r)) return false;
-      Progress p;
-      p.seconds = r.seconds;
-      p.energy = r.energy;
-      p.iteration = &r;
-      return options.on_progress(p);
-    };
-  if (options.time_limit > 0)
-    timed.solver.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>(options.time_limit));
+  timed.solver = timed_solver(options, start, whole_voi);
 
   Result out;
   SolveResult solved;
@@ -361,18 +368,16 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
   const WithFalloff with_falloff = [&f, rho](const Field&, const Field::Scalar& factor) {
     return std::make_unique<OvtModel>(f, [rho, factor](const Vec3& y) { return (rho ? rho(y) : 1.0) * factor(y); });
   };
-  const auto quality_of = [&](const Result& r) {
-    return assess_ovt_quality(r.mesh, r.seeds, check_mesh(r.mesh, -1).cell_volume, f, domain, rho);
-  };
-  const auto finish = [&](Result out, const RefinementSummary* refinement) {
+  const auto finish = [&](Result out, std::optional<OvtQuality> quality, const RefinementSummary* refinement) {
     out.report.field = f.name();
     if (refinement) out.report.refinement = *refinement;
     out.dual_tetrahedra = ovt_dual_triangulation(f, out.seeds, Region::voi(domain));
     if (options.quality_report) {
-      OvtQuality q = quality_of(out);
-      for (CellArray& a : q.cell_data) out.cell_data.push_back(std::move(a));
-      q.cell_data.clear();
-      out.report.ovt_quality = std::move(q);
+      if (!quality)
+        quality = assess_ovt_quality(out.mesh, out.seeds, check_mesh(out.mesh, -1).cell_volume, f, domain, rho);
+      for (CellArray& a : quality->cell_data) out.cell_data.push_back(std::move(a));
+      quality->cell_data.clear();
+      out.report.ovt_quality = std::move(quality);
     }
     return out;
   };
@@ -381,67 +386,32 @@ Result mesh(const Domain& domain, const ConvexFunction& f, const Options& option
     throw InputError("ovt refinement (Algorithm 1) runs with the exact method");
   if (!refine)
     return finish(run_pipeline(domain, {Part{&domain, &model, options.seeds}}, nullptr, sizes, nullptr, with_falloff, options),
-                  nullptr);
-  // Algorithm 1: refinement rounds, then the solve to convergence, until the
-  // converged mesh meets the sampling conditions. The descent can leave a few
-  // cells beyond a threshold at any N (a local minimum, or the optimum's
-  // spread of the sites inserted beside them): it also ends when a converged
-  // solve does not halve the offenders of the one before.
+                  std::nullopt, nullptr);
   const int budget = options.ovt.max_seeds > 0 ? options.ovt.max_seeds : OvtOptions::default_budget(options.seeds);
   if (budget < options.seeds)
     throw InputError("ovt refinement: the largest number of seeds (" + std::to_string(budget) +
                      ") is below the number to start from (" + std::to_string(options.seeds) + ")");
-  Options refined = options;
-  if (refined.initial_seeds.empty()) {
-    const ThreadLimit limit(options.threads);
-    refined.initial_seeds = sample_seeds(domain, sizes, options.seeds, options.random_seed);
-  }
-  // The rounds report progress and keep the time limit like the solves.
+  const ThreadLimit limit(options.threads);
   const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  SolverOptions rounds = options.solver;
-  if (options.time_limit > 0)
-    rounds.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(options.time_limit));
-  if (options.on_progress)
-    rounds.on_iteration = [&](const IterationRecord& r) {
-      if (options.solver.on_iteration && !options.solver.on_iteration(r)) return false;
-      Progress p;
-      p.seconds = elapsed();
-      p.energy = r.energy;
-      p.iteration = &r;
-      return options.on_progress(p);
-    };
-  RefinementSummary summary;
-  std::size_t offenders = std::numeric_limits<std::size_t>::max();
-  for (;;) {
-    bool rounds_ended = true;
-    {
-      const ThreadLimit limit(options.threads);
-      rounds_ended = refine_ovt(refined.initial_seeds, domain, model, rho, rounds, budget, summary);
-    }
-    refined.seeds = static_cast<int>(refined.initial_seeds.size());
+  // Each converged solve gets what is left of the time limit; one stopped or
+  // out of time in a round stops after its first iteration, with those seeds.
+  const ConvergedSolve solve = [&](std::vector<Vec3> seeds) {
+    Options refined = options;
+    refined.seeds = static_cast<int>(seeds.size());
+    refined.initial_seeds = std::move(seeds);
     check_memory(domain, refined);
-    // Stopped or out of time in a round: the solve below stops after its first
-    // iteration too, and the mesh is that of those seeds.
-    if (options.time_limit > 0) refined.time_limit = std::max(options.time_limit - elapsed(), 1e-9);
-    Result out = run_pipeline(domain, {Part{&domain, &model, refined.seeds}}, nullptr, sizes, nullptr, with_falloff, refined);
-    ++summary.converged_solves;
-    const SamplingVerdict v = judge_sampling(out.mesh, quality_of(out));
-    summary.conditions_hold = v.hold;
-    summary.over_gamma = v.hessian_variation;
-    summary.over_beta0 = v.metric_shape;
-    const int room = budget - static_cast<int>(out.seeds.size());
-    summary.end = v.hold                                           ? "conditions_hold"
-                  : !rounds_ended || out.report.status != Termination::Converged ? "not_converged"
-                  : room <= 0                                    ? "budget"
-                  : 2 * v.split.size() > offenders || v.split.empty() ? "no_progress"
-                                                                 : "";
-    if (!summary.end.empty()) return finish(std::move(out), &summary);
-    offenders = v.split.size();
-    refined.initial_seeds = out.seeds;
-    summary.inserted += insert_sites(refined.initial_seeds, converged_splits(v, static_cast<int>(out.seeds.size())), domain, model, room);
-  }
+    if (options.time_limit > 0)
+      refined.time_limit = std::max(
+          options.time_limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1e-9);
+    return run_pipeline(domain, {Part{&domain, &model, refined.seeds}}, nullptr, sizes, nullptr, with_falloff, refined);
+  };
+  std::vector<Vec3> first = options.initial_seeds.empty() ? sample_seeds(domain, sizes, options.seeds, options.random_seed)
+                                                          : options.initial_seeds;
+  RefinementSummary summary;
+  OvtQuality quality;
+  Result out = refine_ovt(std::move(first), domain, model, rho, timed_solver(options, start, true), budget, solve,
+                          summary, quality);
+  return finish(std::move(out), std::move(quality), &summary);
 }
 
 }  // namespace cvtmesh
