@@ -12,22 +12,32 @@ namespace cvtmesh::bench {
 nlohmann::json evaluation_times(const Region& region, const Field& field, int p, const std::vector<Vec3>& seeds,
                                 int repeats) {
   const LpEnergy energy(field, p, 1, Derivatives::Total);  // as the solver evaluates
-  std::vector<double> eval, delaunay, clipping;
+  auto all_cells = [&](const RestrictedDiagram& rvd) {
+    parallel_for(seeds.size(), [&](std::size_t k) {
+      thread_local std::vector<ConvexCell> pieces;
+      rvd.cell(rvd.visit(k), pieces);
+    });
+  };
+  std::vector<double> eval, cells, exact_eval, delaunay, clipping;
+  int fallbacks = 0;
   for (int r = 0; r < repeats; ++r) {
-    eval.push_back(seconds([&] { evaluate(region, energy, seeds); }));
+    eval.push_back(seconds([&] { fallbacks = evaluate(region, energy, seeds).fallback_cells; }));
+    cells.push_back(seconds([&] { all_cells(RestrictedDiagram(region, seeds, FromNearestSeeds{})); }));
+    exact_eval.push_back(seconds([&] { evaluate(region, energy, seeds, CellSource::Triangulation); }));
     delaunay.push_back(seconds([&] { voronoi_diagram(seeds); }));
     const RestrictedDiagram rvd(region, seeds);
-    clipping.push_back(seconds([&] {
-      parallel_for(seeds.size(), [&](std::size_t k) {
-        thread_local std::vector<ConvexCell> pieces;
-        rvd.cell(rvd.visit(k), pieces);
-      });
-    }));
+    clipping.push_back(seconds([&] { all_cells(rvd); }));
   }
-  const double e = median(eval), d = median(delaunay), c = median(clipping);
+  const double e = median(eval), c = median(cells), x = median(exact_eval), d = median(delaunay),
+               k = median(clipping);
   return {{"eval_seconds", e},
           {"evals_per_second", 1.0 / e},
-          {"stages", {{"delaunay_seconds", d}, {"clipping_seconds", c}, {"integration_seconds", e - d - c}}}};
+          {"stages", {{"cells_seconds", c}, {"integration_seconds", e - c}}},
+          {"cells_cut_as_convex_cells", fallbacks},
+          {"triangulation_eval_seconds", x},
+          {"triangulation_stages",
+           {{"delaunay_seconds", d}, {"cells_seconds", k}, {"integration_seconds", x - d - k}}},
+          {"eval_over_triangulation_eval", e / x}};
 }
 
 nlohmann::json default_run(const Domain& domain, const Field& field, int seeds, int p, int threads,

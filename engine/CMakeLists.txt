@@ -14,6 +14,8 @@ cvtmesh_module_library(cvtmesh_engine engine
   src/builtin_fields.cpp
   src/delaunay.cpp
   src/regular.cpp
+  src/seed_index.cpp
+  src/dual_cell.cpp
   src/rvd.cpp
   src/vertex_faces.cpp
   src/energy.cpp

@@ -22,12 +22,16 @@ cvtmesh_test(test_engine
   engine/test_domain.cpp
   engine/test_subdomain.cpp
   engine/test_rvd.cpp
+  engine/test_nearest_cells.cpp
+  engine/test_dual_cell.cpp
   engine/test_field.cpp
   engine/test_energy.cpp
   engine/test_levy_liu.cpp
   engine/test_ovt.cpp
   engine/test_solver.cpp
   engine/test_metric_lloyd.cpp)
+# (the dual cell is tested beside ConvexCell, from the engine's sources)
+target_include_directories(test_engine PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 
 set(CVTMESH_TEST_LIBS cvtmesh_io)
 cvtmesh_test(test_io io/test_readers.cpp io/test_polymesh_io.cpp)

@@ -15,12 +15,6 @@
 
 namespace cvtmesh::cell_motion {
 
-// The slot of neighbour k among seed i's neighbours, or -1.
-inline int neighbour_slot(const Neighbours& neighbours, int i, int k) {
-  const int* slot = std::lower_bound(neighbours.begin(i), neighbours.end(i), k);
-  return slot != neighbours.end(i) && *slot == k ? static_cast<int>(slot - neighbours.begin(i)) : -1;
-}
-
 // The three faces whose planes define vertex v: the only three through it, or
 // where more meet (a degenerate vertex) the three with the best-conditioned
 // normals. Returns false if fewer than three faces meet there.
@@ -112,8 +106,8 @@ inline bool corner_faces(const ConvexCell& piece, const VertexFaces& faces, int 
 // own gets dE_i/dx_i, cross dE_i/dx_k. At a degenerate vertex each face's
 // share (shares) goes through its corner's planes.
 template <class Motion>
-void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, const CornerShares& shares, int i,
-                      const std::vector<Vec3>& dEdv, const Neighbours& neighbours, Vec3& own, Vec3* cross,
+void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, const CornerShares& shares,
+                      const std::vector<Vec3>& dEdv, NeighbourList neighbours, Vec3& own, Vec3* cross,
                       Motion&& motion) {
   auto carry = [&](int v, const int plane[3], const Vec3& dE) {
     bool moves = false;
@@ -133,7 +127,7 @@ void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, const C
       Vec3 dphi_i, dphi_k;
       motion(plane[r], piece.vertex(v), dphi_i, dphi_k);
       own -= lambda[r] * dphi_i;
-      const int slot = neighbour_slot(neighbours, i, static_cast<int>(tag.id()));
+      const int slot = neighbours.slot(static_cast<int>(tag.id()));
       if (cross && slot >= 0) cross[slot] -= lambda[r] * dphi_k;
     }
   };

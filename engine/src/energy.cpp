@@ -27,7 +27,7 @@ Vec3 foot(const ConvexCell& piece, int face, const std::vector<Vec3>& seeds, int
   return plane.foot(xi);
 }
 
-void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, const Neighbours& neighbours,
+void add_foot_terms(const ConvexCell& piece, int face, const Vec3& dEda, NeighbourList neighbours,
                     Vec3& own, Vec3* cross) {
   const PlaneTag tag = piece.face_tag(face);
   if (tag.kind() != PlaneKind::Bisector) {
@@ -35,16 +35,16 @@ void add_foot_terms(const ConvexCell& piece, int face, int i, const Vec3& dEda, 
     return;
   }
   own += 0.5 * dEda;
-  const int slot = cell_motion::neighbour_slot(neighbours, i, static_cast<int>(tag.id()));
+  const int slot = neighbours.slot(static_cast<int>(tag.id()));
   if (cross && slot >= 0) cross[slot] += 0.5 * dEda;
 }
 
 // How a Voronoi bisector moves: phi(y) = (x_k - x_i) . y - (|x_k|^2 - |x_i|^2) / 2
 // (bisector()), so dphi/dx_i = x_i - y and dphi/dx_k = y - x_k.
 void add_vertex_terms(const ConvexCell& piece, const VertexFaces& faces, const cell_motion::CornerShares& shares, int i,
-                      const std::vector<Vec3>& seeds, const std::vector<Vec3>& dEdv, const Neighbours& neighbours,
+                      const std::vector<Vec3>& seeds, const std::vector<Vec3>& dEdv, NeighbourList neighbours,
                       Vec3& own, Vec3* cross) {
-  cell_motion::add_vertex_terms(piece, faces, shares, i, dEdv, neighbours, own, cross,
+  cell_motion::add_vertex_terms(piece, faces, shares, dEdv, neighbours, own, cross,
                                 [&](int face, const Vec3& y, Vec3& dphi_i, Vec3& dphi_k) {
                                   dphi_i = seeds[i] - y;
                                   dphi_k = y - seeds[piece.face_tag(face).id()];
@@ -157,7 +157,7 @@ CellIntegrals finish(CellSums& sums, const Vec3& xi, bool second) {
 // integrated in closed form, and the vertex terms of its derivatives.
 template <class SampleOf>
 void add_uniform_pieces(CellSums& sums, int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                        SampleOf&& sample_of, int p, bool gradient, bool second, const Neighbours& neighbours,
+                        SampleOf&& sample_of, int p, bool gradient, bool second, NeighbourList neighbours,
                         Vec3* cross) {
   thread_local std::vector<Vec3> dEdv;  // dE_i / dv by vertex of the piece
   thread_local VertexFaces faces;
@@ -193,10 +193,10 @@ LpEnergy::LpEnergy(const Field& field, int p, int margin, Derivatives derivative
 }
 
 CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                                  const Neighbours& neighbours, Vec3* cross) const {
+                                  NeighbourList neighbours, Vec3* cross) const {
   const bool gradient = derivatives_ != Derivatives::None;
   const bool second = moments_ == Moments::Second;
-  if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());
+  if (cross) std::fill(cross, cross + neighbours.count(), Vec3::Zero());
   const Vec3& xi = seeds[i];
   const bool uniform = !field_.varies();
   const FieldSample at_seed = uniform ? field_.sample(xi, p_) : FieldSample{};
@@ -267,7 +267,7 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
         else cubature_tet(field_, volume_rule_, p_, xi, t, vol, gradient, second, sums, terms);
         if (gradient) cell_motion::add_tet_terms(t, vol, terms, face, own, dEda, ib, id, dEdv, shares);
       }
-      if (gradient) add_foot_terms(piece, face, i, dEda, neighbours, own, cross);
+      if (gradient) add_foot_terms(piece, face, dEda, neighbours, own, cross);
     }
     if (!gradient) continue;
     add_vertex_terms(piece, faces, shares, i, seeds, dEdv, neighbours, sums.out.gradient, cross);
@@ -278,10 +278,10 @@ CellIntegrals LpEnergy::integrate(int i, const std::vector<Vec3>& seeds, const s
 
 CellIntegrals integrate_piecewise_uniform(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
                                           const FieldSample* sample, int p, Derivatives derivatives, Moments moments,
-                                          const Neighbours& neighbours, Vec3* cross) {
+                                          NeighbourList neighbours, Vec3* cross) {
   const bool gradient = derivatives != Derivatives::None;
   const bool second = moments == Moments::Second;
-  if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());
+  if (cross) std::fill(cross, cross + neighbours.count(), Vec3::Zero());
   CellSums sums;
   add_uniform_pieces(sums, i, seeds, pieces, [&](std::size_t k) -> const FieldSample& { return sample[k]; }, p,
                      gradient, second, neighbours, cross);

@@ -1,12 +1,32 @@
 #include "cvtmesh/engine/evaluation.hpp"
 
+#include <algorithm>
+#include <optional>
+
 #include "cvtmesh/engine/parallel.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 
 namespace cvtmesh {
 
-Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds) {
-  const RestrictedDiagram rvd(region, seeds, energy);
+namespace {
+
+// The seeds whose bisectors bound a cell's pieces, in increasing order.
+void bounding_seeds(const std::vector<ConvexCell>& pieces, std::vector<int>& out) {
+  out.clear();
+  for (const ConvexCell& piece : pieces)
+    for (int f = 0; f < piece.face_count(); ++f)
+      if (piece.face_tag(f).kind() == PlaneKind::Bisector) out.push_back(static_cast<int>(piece.face_tag(f).id()));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return (h ^ v) * 1099511628211ull; }  // FNV-1a
+
+// The cells read off (or cut by the neighbours of) the Delaunay or the
+// regular triangulation, each cell's dE_i/dx_k laid out as its adjacency.
+Evaluation evaluate_on_triangulation(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds,
+                                     std::optional<PowerSites> power) {
+  const RestrictedDiagram rvd(region, seeds, std::move(power), energy.cutting());
   const Neighbours& nb = rvd.neighbours();
   Evaluation ev;
   const int n = rvd.size();
@@ -17,7 +37,7 @@ Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::v
     thread_local std::vector<ConvexCell> pieces;
     const int i = rvd.visit(k);
     rvd.cell(i, pieces);
-    ev.cell[i] = energy.integrate(i, seeds, pieces, nb, cross.data() + nb.offset[i]);
+    ev.cell[i] = energy.integrate(i, seeds, pieces, nb.of(i), cross.data() + nb.offset[i]);
   });
   for (int i = 0; i < n; ++i) {
     ev.energy += ev.cell[i].energy;
@@ -29,6 +49,74 @@ Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::v
     for (int s = nb.offset[i]; s < nb.offset[i + 1]; ++s) ev.gradient[nb.index[s]] += cross[s];
   ev.topology = nb.hash();
   return ev;
+}
+
+// The cells of a Voronoi diagram, each built from its nearest seeds. A block
+// of cells (in the diagram's visiting order) keeps its cells' neighbours and
+// their dE_i/dx_k, gathered block after block: the same sums for any thread
+// count, and nothing of a cell kept but its integrals and those.
+Evaluation evaluate_from_nearest_seeds(const Region& region, const CellEnergy& energy,
+                                       const std::vector<Vec3>& seeds) {
+  const RestrictedDiagram rvd(region, seeds, FromNearestSeeds{}, energy.cutting());
+  const int n = rvd.size();
+  Evaluation ev;
+  ev.cell.resize(n);
+  ev.gradient.resize(n);
+  struct Block {
+    std::vector<int> offset, neighbour;  // by cell of the block, in visiting order
+    std::vector<Vec3> cross;
+  };
+  // (blocks of at most 256 cells, and at least 16 blocks where there are as
+  // many cells: a small diagram is shared between threads too)
+  const int per_block = std::clamp(n / 16, 1, 256);
+  std::vector<Block> block((n + per_block - 1) / per_block);
+  parallel_for(
+      block.size(),
+      [&](std::size_t b) {
+        thread_local std::vector<ConvexCell> pieces;
+        thread_local std::vector<int> near;
+        Block& out = block[b];
+        const int first = static_cast<int>(b) * per_block, last = std::min(n, first + per_block);
+        out.offset.assign(1, 0);
+        for (int k = first; k < last; ++k) {
+          const int i = rvd.visit(k);
+          rvd.cell(i, pieces);
+          bounding_seeds(pieces, near);
+          out.neighbour.insert(out.neighbour.end(), near.begin(), near.end());
+          out.cross.resize(out.neighbour.size());
+          const NeighbourList list{near.data(), near.data() + near.size()};
+          ev.cell[i] = energy.integrate(i, seeds, pieces, list, out.cross.data() + out.offset.back());
+          out.offset.push_back(static_cast<int>(out.neighbour.size()));
+        }
+      },
+      1);
+  for (int i = 0; i < n; ++i) {
+    ev.energy += ev.cell[i].energy;
+    ev.gradient[i] = ev.cell[i].gradient;
+  }
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t b = 0; b < block.size(); ++b) {
+    const Block& in = block[b];
+    for (std::size_t c = 0; c + 1 < in.offset.size(); ++c) {
+      h = mix(h, static_cast<std::uint64_t>(rvd.visit(b * per_block + c)));
+      for (int s = in.offset[c]; s < in.offset[c + 1]; ++s) {
+        ev.gradient[in.neighbour[s]] += in.cross[s];
+        h = mix(h, static_cast<std::uint64_t>(in.neighbour[s]));
+      }
+    }
+  }
+  ev.topology = h;
+  ev.fallback_cells = rvd.fallbacks();
+  return ev;
+}
+
+}  // namespace
+
+Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds,
+                    CellSource source) {
+  std::optional<PowerSites> power = energy.power_sites(seeds);
+  if (!power && source == CellSource::NearestSeeds) return evaluate_from_nearest_seeds(region, energy, seeds);
+  return evaluate_on_triangulation(region, energy, seeds, std::move(power));
 }
 
 }  // namespace cvtmesh

@@ -18,7 +18,7 @@ class PiecewiseEnergy : public CellEnergy {
       : by_tet_(std::move(by_tet)), p_(p), derivatives_(derivatives), moments_(moments) {}
   Cutting cutting() const override { return Cutting::Tetrahedra; }
   CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                          const Neighbours& neighbours, Vec3* cross) const override {
+                          NeighbourList neighbours, Vec3* cross) const override {
     thread_local std::vector<FieldSample> sample;
     sample.clear();
     for (const ConvexCell& piece : pieces) {

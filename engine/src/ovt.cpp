@@ -87,12 +87,12 @@ class OvtEnergy : public CellEnergy {
   // up to the rule's, and a gradient that leaves them out is off by the
   // rule's error. Where it is one, they are left out.
   CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                          const Neighbours& neighbours, Vec3* cross) const override {
+                          NeighbourList neighbours, Vec3* cross) const override {
     const ConvexFunction& f = model_.function();
     const bool gradient = derivatives_ != Derivatives::None, motion = points_move_;
     const Vec3& xi = seeds[i];
     CellIntegrals out;
-    if (cross) std::fill(cross, cross + neighbours.count(i), Vec3::Zero());
+    if (cross) std::fill(cross, cross + neighbours.count(), Vec3::Zero());
     if (pieces.empty()) return out;
     const double fi = f.value(xi);
     const Vec3 gi = f.gradient(xi);
@@ -157,12 +157,12 @@ class OvtEnergy : public CellEnergy {
         if (pf.k < 0) {
           own += cell_motion::fixed_foot_term(*pf.plane, dEda);
         } else {
-          const int slot = cell_motion::neighbour_slot(neighbours, i, pf.k);
+          const int slot = neighbours.slot(pf.k);
           add_power_foot_terms(pf, xi, seeds[pf.k], Hi, dEda, own, cross && slot >= 0 ? cross + slot : nullptr);
         }
       }
       if (!motion) continue;
-      cell_motion::add_vertex_terms(piece, vertex_faces, shares, i, dEdv, neighbours, own, cross,
+      cell_motion::add_vertex_terms(piece, vertex_faces, shares, dEdv, neighbours, own, cross,
                                     [&](int face, const Vec3& y, Vec3& dphi_i, Vec3& dphi_k) {
                                       dphi_i = -0.5 * (Hi * (y - xi));
                                       dphi_k = 0.5 * (faces[face].Hk * (y - seeds[faces[face].k]));

@@ -6,7 +6,10 @@
 #include <stdexcept>
 
 #include "cvtmesh/engine/error.hpp"
+#include "cvtmesh/engine/spatial_order.hpp"
 #include "cvtmesh/engine/tolerances.hpp"
+#include "dual_cell.hpp"
+#include "seed_index.hpp"
 
 namespace cvtmesh {
 
@@ -40,6 +43,22 @@ RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec
       dual_(std::move(diagram.vertices)),
       cutting_(cutting) {
   if (power_ && power_->point.size() != seeds.size()) throw std::logic_error("a power diagram needs one site per seed");
+  set_start();
+}
+
+RestrictedDiagram::RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, FromNearestSeeds,
+                                     Cutting cutting)
+    : region_(region),
+      seeds_(seeds),
+      nearest_(std::make_shared<const SeedIndex>(seeds)),
+      order_(hilbert_order(seeds)),
+      cutting_(cutting) {
+  set_start();
+  auto dual = std::make_shared<DualCell>();
+  if (dual->build(start_)) start_dual_ = std::move(dual);
+}
+
+void RestrictedDiagram::set_start() {
   if (cutting_ == Cutting::Tetrahedra && region_.is_box())
     throw InputError("cells can be cut by VOI tetrahedra only in a tetrahedral VOI, not in a box region");
   if (region_.is_box()) {
@@ -85,6 +104,76 @@ ConvexCell RestrictedDiagram::voronoi_cell(int i, const ConvexCell& start) const
     if (cut == ClipResult::Clipped) r2 = radius2();
   }
   return cell;
+}
+
+namespace {
+double radius2(const ConvexCell& cell, const Vec3& x) {
+  double r2 = 0;
+  for (int v = 0; v < cell.vertex_count(); ++v) r2 = std::max(r2, (cell.vertex(v) - x).squaredNorm());
+  return r2;
+}
+double radius2(const DualCell& cell, const Vec3& x) { return cell.radius2(x); }
+bool failed(const ConvexCell&) { return false; }
+bool failed(const DualCell& cell) { return cell.failed(); }
+}  // namespace
+
+// Cuts `cell` by the bisectors of the seeds around seed i, nearest first,
+// taking the index's rings of bins until the radius they certify passes
+// twice the cell's radius: no seed farther than that can cut it (Ray et al.
+// 2018's security radius). A seed beyond twice the radius is dropped at
+// once, since the radius only shrinks. Of seeds at one place, the first owns
+// the cell.
+template <class Cell>
+RestrictedDiagram::NearestCut RestrictedDiagram::cut_by_nearest(int i, Cell& cell) const {
+  const Vec3& xi = seeds_[i];
+  thread_local std::vector<std::pair<double, int>> pending, ready;
+  pending.clear();
+  double r2 = radius2(cell, xi);  // changes only when a clip cuts the cell
+  for (int ring = 0;; ++ring) {
+    const double certified2 = nearest_->ring(i, ring, pending);
+    ready.clear();
+    std::size_t kept = 0;
+    for (const auto& e : pending) {
+      if (e.first > 4 * r2) continue;
+      if (e.first <= certified2) ready.push_back(e);
+      else pending[kept++] = e;
+    }
+    pending.resize(kept);
+    std::sort(ready.begin(), ready.end());
+    for (const auto& [d2, s] : ready) {
+      if (s == i) continue;
+      if (d2 == 0) {
+        if (s < i) return NearestCut::Duplicate;
+        continue;
+      }
+      if (d2 > 4 * r2) return NearestCut::Complete;
+      const ClipResult cut = cell.clip(bisector(xi, seeds_[s]), PlaneTag::bisector(s));
+      if (failed(cell)) return NearestCut::Failed;
+      if (cut == ClipResult::Vanished) return NearestCut::Complete;
+      if (cut == ClipResult::Clipped) r2 = radius2(cell, xi);
+    }
+    if (4 * r2 <= certified2) return NearestCut::Complete;  // (certified2 is infinite once every seed is seen)
+  }
+}
+
+// The cell cut as a DualCell where the region's polytope has one, and as a
+// ConvexCell where it has not or where the DualCell failed.
+ConvexCell RestrictedDiagram::nearest_cell(int i) const {
+  ConvexCell out;
+  if (start_dual_) {
+    thread_local DualCell dual;
+    dual.assign(*start_dual_);
+    const NearestCut cut = cut_by_nearest(i, dual);
+    if (cut == NearestCut::Duplicate) return out;
+    if (cut == NearestCut::Complete) {
+      dual.to_convex_cell(out);
+      return out;
+    }
+    ++*fallbacks_;
+  }
+  out = start_;
+  if (cut_by_nearest(i, out) == NearestCut::Duplicate) return ConvexCell();
+  return out;
 }
 
 // Reads seed i's Voronoi cell off its Delaunay star, then cuts it by the
@@ -231,7 +320,9 @@ void RestrictedDiagram::split_by_tetrahedra(const ConvexCell& c, std::vector<Con
 void RestrictedDiagram::cell(int i, std::vector<ConvexCell>& pieces) const {
   pieces.clear();
   ConvexCell c;
-  if (power_)
+  if (nearest_)
+    c = nearest_cell(i);
+  else if (power_)
     c = power_cell(i, start_);
   else if (!dual_.readable(i) || !read_cell(i, c))
     c = voronoi_cell(i, start_);

@@ -45,7 +45,7 @@ class BoundaryEnergy {
       const int i = summed[s];
       rvd.cell(i, pieces);
       cross[s].assign(nb.count(i), Vec3::Zero());
-      cell[s] = energy_.integrate(i, seeds, pieces, nb, cross[s].data());
+      cell[s] = energy_.integrate(i, seeds, pieces, nb.of(i), cross[s].data());
     });
     Evaluation ev;
     const std::size_t m = moving_.size();

@@ -35,7 +35,7 @@ Evaluation RestrictedEnergy::operator()(const std::vector<Vec3>& moving) const {
     thread_local std::vector<ConvexCell> pieces;
     const int c = static_cast<int>(i);
     rvd.cell(c, pieces);
-    cell[i] = energy_.integrate(c, seeds, pieces, nb, cross.data() + nb.offset[c]);
+    cell[i] = energy_.integrate(c, seeds, pieces, nb.of(c), cross.data() + nb.offset[c]);
   });
   std::vector<double> weight(summed_);  // p_i on Vbar, 1 on V1
   for (int i = 0; i < summed_; ++i) weight[i] = i < moving_ ? penalty(i, seeds[i]) : 1.0;

@@ -238,7 +238,7 @@ TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by 
   // in its bounding box; over sampling seeds 1-4 the exact energy spreads by
   // 3% (4.88e-07 to 5.04e-07), so the stored energies pin one sampling and
   // the 1% bound compares the methods on it.
-  check_methods("torus:1,0.17", "constant", 1000, {4.9584524153349881e-07, 4.9584258440084942e-07, 4.9474176622916063e-07}, 1.01);
+  check_methods("torus:1,0.17", "constant", 1000, {4.9584015286556502e-07, 4.9584111648111974e-07, 4.9498886951909058e-07}, 1.01);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {
@@ -247,6 +247,6 @@ TEST_CASE("regression: a small BD (rotated periodic density in the box) by each 
   // by sampling is 1.0050, 0.9934, 0.9984 and 0.9947 (an earlier build's
   // were 1.0115, 0.9845, 0.9956 and 0.9860): one pair's ratio can be noise at
   // the 1% bound, so the energies are averaged over two samplings.
-  check_methods("box", "periodic", 1000, {2.0342944752604762e-08, 2.0978638949542194e-08, 2.0419778467069639e-08}, 1.01,
+  check_methods("box", "periodic", 1000, {2.0487265049269953e-08, 2.0964548902216291e-08, 2.0636899036947745e-08}, 1.01,
                 {2});
 }

@@ -351,7 +351,7 @@ TEST_CASE("the cubature energy does not depend on the order of the clips") {
     ConvexCell cell = ConvexCell::box(Box{});
     for (int k : order) cell.clip(bisector(seeds[0], seeds[k]), PlaneTag::bisector(k));
     std::vector<Vec3> cross(nb.count(0));
-    const double energy = e.integrate(0, seeds, {cell}, nb, cross.data()).energy;
+    const double energy = e.integrate(0, seeds, {cell}, nb.of(0), cross.data()).energy;
     if (first == 0) first = energy;
     CHECK(energy == Approx(first).epsilon(1e-13));
   } while (std::next_permutation(order.begin(), order.end()));

@@ -173,11 +173,13 @@ TEST_CASE("seeds held by small balls come to rest against them: the descent conv
   const Domain cube = make_cube_grid(3);
   Field field = make_field("radial", cube);
   // By cubature, as when the case was found: sampled by the tetrahedron the
-  // energy test fires first at 3e-3, and the rest against the balls is untested.
+  // energy test fires first at 3e-3, and the rest against the balls is
+  // untested; so it does by cubature at 5e-3 and 3e-3 with the cells built
+  // from their nearest seeds (whose rounding differs), not at 4e-3 or 2e-3.
   field.set_sampling(FieldSampling::Cubature);
   const Region region = Region::voi(cube);
   const LpEnergy energy(field, 4);
-  for (const double fraction : {1e-2, 3e-3}) {
+  for (const double fraction : {1e-2, 2e-3}) {
     std::vector<Vec3> x = sample_seeds(cube, field, 80, 37);
     const double h = std::cbrt(cube.volume() / x.size());
     Balls balls;

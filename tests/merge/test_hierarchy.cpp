@@ -286,7 +286,7 @@ class CountingModel : public EnergyModel {
     Counted(std::unique_ptr<CellEnergy> e, std::atomic<long>& n) : energy(std::move(e)), count(n) {}
     Cutting cutting() const override { return energy->cutting(); }
     CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                            const Neighbours& neighbours, Vec3* cross) const override {
+                            NeighbourList neighbours, Vec3* cross) const override {
       ++count;
       return energy->integrate(i, seeds, pieces, neighbours, cross);
     }

@@ -23,7 +23,7 @@ inline double local_energy(const Region& region, const CellEnergy& e, const std:
   double sum = 0;
   auto add = [&](int c) {
     rvd.cell(c, pieces);
-    sum += e.integrate(c, seeds, pieces, rvd.neighbours(), cross.data() + rvd.neighbours().offset[c]).energy;
+    sum += e.integrate(c, seeds, pieces, rvd.neighbours().of(c), cross.data() + rvd.neighbours().offset[c]).energy;
   };
   add(i);
   for (const int* k = nb.begin(i); k != nb.end(i); ++k) add(*k);

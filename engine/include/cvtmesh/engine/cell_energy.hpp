@@ -64,12 +64,13 @@ class CellEnergy {
     (void)seeds;
     return std::nullopt;
   }
-  /// seeds: all N seeds; pieces: seed i's restricted cell; neighbours: the
-  /// Delaunay adjacency of seeds. cross: count(i) slots in the order of
-  /// neighbours.begin(i), set to dE_i/dx_k (zero where k does not bound the
-  /// cell); may be null with Derivatives::None. Thread-safe.
+  /// seeds: all N seeds; pieces: seed i's restricted cell; neighbours: seed
+  /// i's neighbours, among them every seed whose bisector bounds a piece.
+  /// cross: neighbours.count() slots in their order, set to dE_i/dx_k (zero
+  /// where k does not bound the cell); may be null with Derivatives::None.
+  /// Thread-safe.
   virtual CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                                  const Neighbours& neighbours, Vec3* cross) const = 0;
+                                  NeighbourList neighbours, Vec3* cross) const = 0;
 };
 
 class EnergyModel {

@@ -3,6 +3,7 @@
 // predicates decide the topology). The only translation units that include
 // CGAL's triangulation headers are delaunay.cpp and regular.cpp.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -10,6 +11,20 @@
 #include "cvtmesh/engine/geometry.hpp"
 
 namespace cvtmesh {
+
+/// One seed's neighbours, in increasing order.
+struct NeighbourList {
+  const int* first = nullptr;
+  const int* last = nullptr;
+  int count() const { return static_cast<int>(last - first); }
+  const int* begin() const { return first; }
+  const int* end() const { return last; }
+  /// The place of seed k in the list, or -1.
+  int slot(int k) const {
+    const int* s = std::lower_bound(first, last, k);
+    return s != last && *s == k ? static_cast<int>(s - first) : -1;
+  }
+};
 
 /// Compressed adjacency: the neighbours of seed i are index[offset[i], offset[i+1]),
 /// in increasing order. A seed that duplicates an earlier one has none.
@@ -19,6 +34,7 @@ struct Neighbours {
   int count(int i) const { return offset[i + 1] - offset[i]; }
   const int* begin(int i) const { return index.data() + offset[i]; }
   const int* end(int i) const { return index.data() + offset[i + 1]; }
+  NeighbourList of(int i) const { return {begin(i), end(i)}; }
   /// A hash of the whole adjacency: equal hashes mean (almost surely) equal topology.
   std::uint64_t hash() const;
 };

@@ -60,7 +60,7 @@ class LpEnergy : public CellEnergy {
   const Field& field() const { return field_; }
 
   CellIntegrals integrate(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
-                          const Neighbours& neighbours, Vec3* cross) const override;
+                          NeighbourList neighbours, Vec3* cross) const override;
 
  private:
   const Field& field_;
@@ -78,7 +78,7 @@ class LpEnergy : public CellEnergy {
 /// as LpEnergy integrates a uniform field.
 CellIntegrals integrate_piecewise_uniform(int i, const std::vector<Vec3>& seeds, const std::vector<ConvexCell>& pieces,
                                           const FieldSample* sample, int p, Derivatives derivatives, Moments moments,
-                                          const Neighbours& neighbours, Vec3* cross);
+                                          NeighbourList neighbours, Vec3* cross);
 
 /// The continuous Lp-CVT energy of the paper: LpEnergy at every p, and
 /// Lloyd on the field's density.

@@ -14,11 +14,21 @@ struct Evaluation {
   double energy = 0;
   std::vector<Vec3> gradient;      ///< N, dE/dx_i
   std::vector<CellIntegrals> cell; ///< N
-  std::uint64_t topology = 0;      ///< hash of the Delaunay adjacency
+  std::uint64_t topology = 0;      ///< hash of the cells' adjacency
+  /// Cells built from their nearest seeds that rounding made the fast cut
+  /// give up on, cut as ConvexCells instead (RestrictedDiagram::fallbacks).
+  int fallback_cells = 0;
 };
+
+/// Where the cells of a Voronoi diagram come from: each built from its
+/// nearest seeds (rvd.hpp, FromNearestSeeds), or read off the Delaunay
+/// triangulation of all seeds (the reference the first is tested against).
+/// A power diagram's cells always come from its regular triangulation.
+enum class CellSource { NearestSeeds, Triangulation };
 
 /// seeds: N points. Evaluates the energy, gradient and per-cell integrals,
 /// over cells cut as the energy asks (CellEnergy::cutting).
-Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds);
+Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds,
+                    CellSource source = CellSource::NearestSeeds);
 
 }  // namespace cvtmesh

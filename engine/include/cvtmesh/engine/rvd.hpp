@@ -14,10 +14,19 @@
 // - Cutting::Tetrahedra (an energy piecewise constant per VOI tetrahedron):
 //   every cell is cut into the VOI tetrahedra it meets, as boundary cells are.
 //
+// Built from the nearest seeds (FromNearestSeeds), no triangulation is made:
+// each cell is cut from the region by the bisectors of the seeds nearest to
+// its own, in order of distance, until the security radius proves it
+// complete (Ray et al. 2018): a seed farther than twice the distance from x_i
+// to the cell's farthest vertex can't cut it. neighbours() is then empty; a
+// cell's neighbours are the seeds that its faces name.
+//
 // Given power sites (an energy whose cells are a power diagram, ovt.hpp), the
 // cells are those of the sites' power diagram, restricted in the same way;
 // seed i still names cell i (and must lie in it: probes of the VOI use it).
 #pragma once
+#include <atomic>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -28,8 +37,17 @@
 
 namespace cvtmesh {
 
+class DualCell;
+class SeedIndex;
+
+/// Tag of the diagram whose cells are built from their nearest seeds.
+struct FromNearestSeeds {};
+
 class RestrictedDiagram {
  public:
+  /// The Voronoi diagram of seeds, each cell built from its nearest seeds.
+  RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, FromNearestSeeds,
+                    Cutting cutting = Cutting::Boundary);
   /// seeds: N points (kept by reference: they must outlive the diagram).
   /// Cutting::Tetrahedra needs a VOI region (InputError otherwise).
   RestrictedDiagram(const Region& region, const std::vector<Vec3>& seeds, Cutting cutting = Cutting::Boundary);
@@ -59,14 +77,24 @@ class RestrictedDiagram {
 
   /// The k-th seed in an order that visits neighbouring cells together
   /// (faster, same cells): loops over every cell go k = 0..size()-1.
-  int visit(std::size_t k) const { return dual_.order.empty() ? static_cast<int>(k) : dual_.order[k]; }
+  int visit(std::size_t k) const {
+    return !order_.empty() ? order_[k] : dual_.order.empty() ? static_cast<int>(k) : dual_.order[k];
+  }
 
   /// The pieces of seed i's restricted cell; empty where the cell vanished.
   /// Thread-safe: cells are independent.
   void cell(int i, std::vector<ConvexCell>& pieces) const;
+  /// Cells built from their nearest seeds that rounding made the fast cut
+  /// give up on (DualCell::failed), cut as ConvexCells instead, so far.
+  int fallbacks() const { return fallbacks_->load(); }
 
  private:
   ConvexCell voronoi_cell(int i, const ConvexCell& start) const;
+  enum class NearestCut { Complete, Duplicate, Failed };
+  ConvexCell nearest_cell(int i) const;
+  template <class Cell>
+  NearestCut cut_by_nearest(int i, Cell& cell) const;
+  void set_start();
   bool read_cell(int i, ConvexCell& cell) const;
   ConvexCell power_cell(int i, const ConvexCell& start) const;
   bool touches_boundary(const ConvexCell& cell) const;
@@ -77,6 +105,10 @@ class RestrictedDiagram {
   std::optional<PowerSites> power_;
   Neighbours neighbours_;
   VoronoiVertices dual_;  // empty for a power diagram or given neighbours only
+  std::shared_ptr<const SeedIndex> nearest_;  // set for cells built from their nearest seeds
+  std::vector<int> order_;  // the visiting order of cells built from their nearest seeds
+  std::shared_ptr<const DualCell> start_dual_;  // the start as a DualCell, where it is one
+  std::shared_ptr<std::atomic<int>> fallbacks_ = std::make_shared<std::atomic<int>>(0);
   Cutting cutting_;
   ConvexCell start_;  // the polytope every cell is cut from
   double start_diagonal_ = 0;
