@@ -3,6 +3,11 @@ add_library(cvtmesh_test_main OBJECT main.cpp)
 target_link_libraries(cvtmesh_test_main PUBLIC Catch2::Catch2)
 cvtmesh_compile_settings(cvtmesh_test_main)
 
+# Labels (docs/testing.md): `unit` runs in under two minutes on two cores and
+# covers every module; `integration` holds the Catch2 cases tagged
+# [integration] (whole runs of the pipeline) and the scripted end-to-end
+# checks; `external` the checks by OpenFOAM and Gmsh; `package`, `fuzz` and
+# `asan` the install, the fuzzer and the sanitised readers.
 function(cvtmesh_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:cvtmesh_test_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${CVTMESH_TEST_LIBS})
@@ -11,7 +16,17 @@ function(cvtmesh_test name)
   target_compile_definitions(${name} PRIVATE CVTMESH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                              CVTMESH_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
                                              CVTMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
+  catch_discover_tests(${name} TEST_SPEC "~[integration]" PROPERTIES TIMEOUT 600 LABELS unit)
+  set(integration FALSE)
+  foreach(source ${ARGN})
+    file(READ ${source} text)
+    if(text MATCHES "\\[integration\\]")
+      set(integration TRUE)
+    endif()
+  endforeach()
+  if(integration)
+    catch_discover_tests(${name} TEST_SPEC "[integration]" PROPERTIES TIMEOUT 600 LABELS integration)
+  endif()
 endfunction()
 
 # The engine's tests read their volumes through io/ as users do.
@@ -57,7 +72,7 @@ add_test(NAME package_install
 add_test(NAME package_deb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_deb.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/package_deb)
-set_tests_properties(package_install package_deb PROPERTIES TIMEOUT 600)
+set_tests_properties(package_install package_deb PROPERTIES TIMEOUT 600 LABELS package)
 
 set(CVTMESH_TEST_LIBS cvtmesh_kdtree)
 cvtmesh_test(test_kdtree kdtree/test_kdtree.cpp)
@@ -73,7 +88,7 @@ foreach(method exact hierarchical)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam.sh $<TARGET_FILE:cvtmesh>
                      ${CMAKE_CURRENT_BINARY_DIR}/foam_${method}_${domain} --method ${method} --domain ${domain}
                      --field radial --p 4 --seeds 400 --leaf-seeds 100 --depth 2 --max-iter 10 --lloyd-iter 10)
-    set_tests_properties(checkMesh_${method}_${domain} PROPERTIES TIMEOUT 600)
+    set_tests_properties(checkMesh_${method}_${domain} PROPERTIES TIMEOUT 600 LABELS external)
   endforeach()
 endforeach()
 
@@ -81,13 +96,13 @@ endforeach()
 add_test(NAME laplacianFoam_box
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_laplacian.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/laplacian_box)
-set_tests_properties(laplacianFoam_box PROPERTIES TIMEOUT 300)
+set_tests_properties(laplacianFoam_box PROPERTIES TIMEOUT 300 LABELS external)
 
 # SIGINT stops a run and writes what it has; SIGKILL mid-write leaves the previous file.
 add_test(NAME interrupt_and_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_interrupt.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
-set_tests_properties(interrupt_and_kill PROPERTIES TIMEOUT 600)
+set_tests_properties(interrupt_and_kill PROPERTIES TIMEOUT 600 LABELS integration)
 
 # The quality report agrees with checkMesh's skewness and non-orthogonality,
 # on the torus (where both are far from zero), with and without welding, on
@@ -100,7 +115,7 @@ add_test(NAME quality_matches_checkMesh_welded
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_checkmesh.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/quality_torus_welded --domain torus --field radial --p 4 --seeds 400
                  --max-iter 10 --lloyd-iter 10 --sliver-face 0.005 --tiny-edge 0.02)
-set_tests_properties(quality_matches_checkMesh quality_matches_checkMesh_welded PROPERTIES TIMEOUT 300)
+set_tests_properties(quality_matches_checkMesh quality_matches_checkMesh_welded PROPERTIES TIMEOUT 300 LABELS external)
 
 # Test 3: the strata meshed region by region pass checkMesh (conforming
 # interfaces, one cellZone per region).
@@ -108,29 +123,29 @@ add_test(NAME checkMesh_test3_strata
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/foam_test3 --case test3 --domain strata:3 --seeds-per-region 200
                  --max-iter 10 --lloyd-iter 10)
-set_tests_properties(checkMesh_test3_strata PROPERTIES TIMEOUT 600)
+set_tests_properties(checkMesh_test3_strata PROPERTIES TIMEOUT 600 LABELS external)
 # ... and a Gmsh model of a ball inside a box, two physical volumes.
 add_test(NAME checkMesh_regions_gmsh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam_regions.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/foam_regions)
-set_tests_properties(checkMesh_regions_gmsh PROPERTIES TIMEOUT 600)
+set_tests_properties(checkMesh_regions_gmsh PROPERTIES TIMEOUT 600 LABELS external)
 
 # Named Gmsh surfaces become OpenFOAM patches; the binary case passes checkMesh.
 add_test(NAME checkMesh_patches_binary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_openfoam_patches.sh $<TARGET_FILE:cvtmesh>
                  ${CMAKE_CURRENT_BINARY_DIR}/foam_patches)
-set_tests_properties(checkMesh_patches_binary PROPERTIES TIMEOUT 300)
+set_tests_properties(checkMesh_patches_binary PROPERTIES TIMEOUT 300 LABELS external)
 
 # The benchmark suites write their JSON (and Fig. 6) in --out-dir.
 add_test(NAME bench_suites
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_bench.sh $<TARGET_FILE:cvtmesh-bench>
                  ${CMAKE_CURRENT_BINARY_DIR}/bench_suites)
-set_tests_properties(bench_suites PROPERTIES TIMEOUT 600)
+set_tests_properties(bench_suites PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Every reader fuzzed for 30 s by libFuzzer, from the committed corpus (fuzz/).
 add_test(NAME fuzz_readers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/fuzz_readers.sh 30 ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
-set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900 COST 1000)  # started first: about 4.5 minutes
+set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900 COST 1000 LABELS fuzz)  # started first: about 4.5 minutes
 
 # The readers' tests again, with the readers compiled under AddressSanitizer
 # and UBSan: no malformed file may make them read out of bounds.
@@ -167,5 +182,5 @@ if(CVTMESH_ASAN_READERS AND NOT CVTMESH_SANITIZE AND NOT CVTMESH_TSAN)
     target_compile_definitions(test_readers_asan PRIVATE CVTMESH_WITH_ZLIB)
     target_link_libraries(test_readers_asan PRIVATE ZLIB::ZLIB)
   endif()
-  catch_discover_tests(test_readers_asan TEST_PREFIX "asan: " PROPERTIES TIMEOUT 600)
+  catch_discover_tests(test_readers_asan TEST_PREFIX "asan: " PROPERTIES TIMEOUT 600 LABELS asan)
 endif()

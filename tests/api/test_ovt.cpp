@@ -44,7 +44,7 @@ void check_converged_valid(const Result& r, const Domain& d, int seeds) {
 
 }  // namespace
 
-TEST_CASE("OVT regression: g2 in the box with N kept, aspect:4 in the torus at the defaults, N = 500") {
+TEST_CASE("OVT regression: g2 in the box with N kept, aspect:4 in the torus at the defaults, N = 500", "[integration]") {
   Options opt;
   opt.seeds = 500;
   opt.ovt.refine = false;  // g2's Hessian variation would refine to some 20,000 cells
@@ -62,7 +62,7 @@ TEST_CASE("OVT regression: g2 in the box with N kept, aspect:4 in the torus at t
   CHECK(median_ratio == Approx(4).epsilon(0.1));
 }
 
-TEST_CASE("OVT: the sampling conditions are measured per cell and histogrammed (section 3.3)") {
+TEST_CASE("OVT: the sampling conditions are measured per cell and histogrammed (section 3.3)", "[integration]") {
   const Domain box = make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 3000);
   Options opt;
   opt.seeds = 800;
@@ -94,7 +94,7 @@ TEST_CASE("OVT: the sampling conditions are measured per cell and histogrammed (
   CHECK_FALSE(mesh(box, make_convex_function("g1", box), opt).report.ovt_quality);
 }
 
-TEST_CASE("OVT refinement (Algorithm 1, the default) ends when the converged mesh meets the sampling conditions") {
+TEST_CASE("OVT refinement (Algorithm 1, the default) ends when the converged mesh meets the sampling conditions", "[integration]") {
   // A quadratic f: no Hessian variation; the rounds split the interior cells
   // that are not round in the metric, the converged mesh has none left.
   for (const auto& [domain, function] : {std::pair<std::string, std::string>{"box", "g1"}, {"torus", "aspect:4"}}) {
@@ -161,7 +161,7 @@ TEST_CASE("OVT refinement: g2's Hessian variation spends a small budget; misuse 
   CHECK_THROWS_WITH(mesh(box, g2, opt), Catch::Contains("refinement (Algorithm 1) runs with the exact method"));
 }
 
-TEST_CASE("OVT by the hierarchical method: every leaf and merge converged, the energy of the exact method") {
+TEST_CASE("OVT by the hierarchical method: every leaf and merge converged, the energy of the exact method", "[integration]") {
   const Domain torus = load_domain("torus");
   const ConvexFunction f = make_convex_function("aspect:4", torus);
   Options opt;
@@ -188,7 +188,7 @@ TEST_CASE("OVT by the hierarchical method: every leaf and merge converged, the e
   CHECK(d.report.cells_volume == Approx(torus.volume()).epsilon(1e-9));
 }
 
-TEST_CASE("OVT: the same mesh for 1 and 2 threads") {
+TEST_CASE("OVT: the same mesh for 1 and 2 threads", "[integration]") {
   const Domain cube = make_cube_grid(4);
   Options opt;
   opt.seeds = 300;
@@ -203,7 +203,7 @@ TEST_CASE("OVT: the same mesh for 1 and 2 threads") {
   CHECK(one.report.energy == two.report.energy);
 }
 
-TEST_CASE("OVT: a constant sizing field evens out the cell volumes that the Hessian would vary (eq. 25)") {
+TEST_CASE("OVT: a constant sizing field evens out the cell volumes that the Hessian would vary (eq. 25)", "[integration]") {
   // g2's det Hess f grows from 8 at the centre to 14^3 in the corners of
   // [-1,1]^3: |V| ~ (det H)^(-1/5) varies by 3.5 between them (1.7 between
   // the 10th and the 90th percentiles of the interior cells).

@@ -25,7 +25,7 @@ Options strata_run(Method method) {
 
 }  // namespace
 
-TEST_CASE("Test 3: the strata meshed region by region, by each method, with the well field") {
+TEST_CASE("Test 3: the strata meshed region by region, by each method, with the well field", "[integration]") {
   const Domain strata = make_strata(3);
   const Field well = make_field("well", strata);
   for (Method method : {Method::Exact, Method::Hierarchical, Method::LevyLiu}) {
@@ -58,7 +58,7 @@ TEST_CASE("Test 3: the strata meshed region by region, by each method, with the 
   }
 }
 
-TEST_CASE("region by region, the energy is the sum of the regions' own optima: above the whole VOI's") {
+TEST_CASE("region by region, the energy is the sum of the regions' own optima: above the whole VOI's", "[integration]") {
   const Domain strata = make_strata(3);
   const Field well = make_field("well", strata);
   Options opt = strata_run(Method::Exact);

@@ -81,7 +81,7 @@ TEST_CASE("regression: box, constant anisotropy, p = 4, N = 500") {
   check_regression("box", "constant", REGRESSION_BOX_ENERGY);
 }
 
-TEST_CASE("regression: torus, radial anisotropy, p = 4, N = 500") {
+TEST_CASE("regression: torus, radial anisotropy, p = 4, N = 500", "[integration]") {
   check_regression("torus", "radial", REGRESSION_TORUS_ENERGY);
 }
 
@@ -231,7 +231,7 @@ void check_methods(const std::string& domain, const std::string& field, int seed
 
 }  // namespace
 
-TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by each method") {
+TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by each method", "[integration]") {
   // The paper's thin torus holds about four cells across its tube at N = 1000:
   // every cell is a boundary cell or next to one. The exact and Levy-Liu runs
   // sample their initial seeds in the torus's tetrahedra, the hierarchical run
@@ -241,7 +241,7 @@ TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by 
   check_methods("torus:1,0.17", "constant", 1000, {4.9584015286556502e-07, 4.9584111648111974e-07, 4.9498886951909058e-07}, 1.01);
 }
 
-TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method") {
+TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method", "[integration]") {
   // The exact method's own energy spreads by 0.8% over initial samplings 1-4
   // (2.033e-08 to 2.050e-08), the hierarchical one's by 0.6%, and their ratio
   // by sampling is 1.0050, 0.9934, 0.9984 and 0.9947 (an earlier build's

@@ -135,7 +135,7 @@ TEST_CASE("field sampling: the radial field by the tetrahedron at the default, b
   CHECK(slurp(report).find("\"field_sampling\": \"tetrahedron\"") != std::string::npos);
 }
 
-TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu") {
+TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu", "[integration]") {
   const std::string seeds = write_file("ll_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
   // The continuous energy by cubature: four seeds make cells as large as the
   // field's variation, where one sample per tetrahedron is coarse.
@@ -161,7 +161,7 @@ TEST_CASE("the Levy-Liu baseline: energy and run by --method levy-liu") {
   CHECK(json.find("\"status\": \"converged\"") != std::string::npos);
 }
 
-TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejected by name") {
+TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejected by name", "[integration]") {
   const std::string seeds = write_file("ovt_seeds.xyz", "0.2 0.3 0.4\n0.7 0.6 0.5\n0.5 0.2 0.8\n0.3 0.8 0.2\n");
   const std::string grad = scratch("ovt_grad.xyz");
   const Outcome e = run("energy --energy ovt --function g1 --seeds-in " + seeds + " --gradient-out " + grad);
@@ -211,7 +211,7 @@ TEST_CASE("OVT: energy and run by --energy ovt --function, and its misuses rejec
   check_rejected("--energy power", "--energy must be lp-cvt or ovt");
 }
 
-TEST_CASE("Lloyd stays on the Euclidean cells of a uniform anisotropy with --euclidean-lloyd") {
+TEST_CASE("Lloyd stays on the Euclidean cells of a uniform anisotropy with --euclidean-lloyd", "[integration]") {
   // At N = 1000 the metric's start ends 4-13% lower over random seeds 1-5 (at
   // N = 300 the two are within the spread of local minima).
   const std::string common = "run --quiet --domain box --field constant --p 4 --seeds 1000 --out \"\" --seeds-out ";
@@ -269,7 +269,7 @@ TEST_CASE("--help documents every option") {
     CHECK(o.out.find(opt) != std::string::npos);
 }
 
-TEST_CASE("check accepts the meshes run writes (binary and ASCII VTU, ASCII and binary OpenFOAM) and exits 0") {
+TEST_CASE("check accepts the meshes run writes (binary and ASCII VTU, ASCII and binary OpenFOAM) and exits 0", "[integration]") {
   const std::string mesh = scratch("check.vtu"), foam = scratch("check_foam"), bin = scratch("check_bin"),
                     report = scratch("check.json"), ascii = scratch("check_ascii.vtu");
   // Planar boundary faces (no merge, which --openfoam does by default), so

@@ -129,7 +129,7 @@ TEST_CASE("f_aniso with M = I and p = 2 equals f_cent and its gradient 2V(x - c)
   CHECK(ev.energy == Approx(cent).epsilon(1e-12));
 }
 
-TEST_CASE("the gradient matches central differences in a box, for p = 2 to 8 and a varying field") {
+TEST_CASE("the gradient matches central differences in a box, for p = 2 to 8 and a varying field", "[integration]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.05, 0.95);
   std::vector<Vec3> seeds(40);
@@ -139,7 +139,7 @@ TEST_CASE("the gradient matches central differences in a box, for p = 2 to 8 and
   for (int p : {2, 4, 6, 8}) check_gradient_of(region, LpEnergy(field, p, p), seeds, 3, "linear, p = " + std::to_string(p));
 }
 
-TEST_CASE("the gradient matches central differences in the torus, for p = 2 to 6 and a varying field") {
+TEST_CASE("the gradient matches central differences in the torus, for p = 2 to 6 and a varying field", "[integration]") {
   // A coarse torus keeps the many pieces of boundary cells affordable.
   const Domain torus = make_torus(1.0, 0.4, 500);
   const std::vector<Vec3> seeds = sample_seeds(torus, make_field("iso", torus), 60, 13);
@@ -195,7 +195,7 @@ TEST_CASE("energy and gradient do not depend on the thread count where the trian
   }
 }
 
-TEST_CASE("the gradient is that of the computed energy for every built-in field and domain, at random seeds") {
+TEST_CASE("the gradient is that of the computed energy for every built-in field and domain, at random seeds", "[integration]") {
   for (const NamedDomain& d : gradient_domains()) {
     const Region region = Region::voi(d.domain);
     for (const char* spec : {"iso", "constant", "radial", "well", "levy", "cylinder", "periodic", "periodic-radial"}) {
@@ -256,7 +256,7 @@ TEST_CASE("a frame sampled by the tetrahedron: exact where it does not vary, nea
   CHECK(gap[1] < 1e-3);
 }
 
-TEST_CASE("the gradient is that of the computed energy with eq. (10)'s induced p-norm") {
+TEST_CASE("the gradient is that of the computed energy with eq. (10)'s induced p-norm", "[integration]") {
   // The induced norm costs an iterative solve per sample (seven for the
   // cylinder field's differenced jet), so the cases are fewer than above.
   struct Case {
@@ -277,7 +277,7 @@ TEST_CASE("the gradient is that of the computed energy with eq. (10)'s induced p
   }
 }
 
-TEST_CASE("the gradient is that of the computed energy at optimised seeds") {
+TEST_CASE("the gradient is that of the computed energy at optimised seeds", "[integration]") {
   for (const NamedDomain& d : gradient_domains()) {
     const Region region = Region::voi(d.domain);
     for (const char* spec : {"radial", "cylinder", "periodic"}) {
@@ -382,7 +382,7 @@ TEST_CASE("for a uniform M the closed-form moments equal the cubature, for p = 2
   }
 }
 
-TEST_CASE("an isotropic field integrated as rho sum (y - x)^p equals the same field given as the matrix rho^(1/p) I") {
+TEST_CASE("an isotropic field integrated as rho sum (y - x)^p equals the same field given as the matrix rho^(1/p) I", "[integration]") {
   // The periodic field of BD (isotropic: its own path, with its density's
   // value and gradient from one call) against its density behind a matrix
   // callable (M and dM/dy sampled and differenced like any user's field).

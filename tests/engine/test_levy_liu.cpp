@@ -33,7 +33,7 @@ std::vector<NamedDomain> domains() {
 
 }  // namespace
 
-TEST_CASE("Levy-Liu: the gradient is exact (central differences to 1e-6) on the built-in fields and domains") {
+TEST_CASE("Levy-Liu: the gradient is exact (central differences to 1e-6) on the built-in fields and domains", "[integration]") {
   for (const NamedDomain& d : domains()) {
     const Region region = Region::voi(d.domain);
     for (const char* spec : {"radial", "levy", "cylinder", "periodic"}) {
@@ -101,7 +101,7 @@ TEST_CASE("Levy-Liu: with a uniform field it is the continuous energy, and its p
   CHECK(interior_pieces == rvd.size());  // every cell of this coarse torus meets several tetrahedra
 }
 
-TEST_CASE("Levy-Liu: on a VOI fine for the field it ends within 1% of the exact method") {
+TEST_CASE("Levy-Liu: on a VOI fine for the field it ends within 1% of the exact method", "[integration]") {
   const Domain cube = make_cube_grid(12);
   const Region region = Region::voi(cube);
   const Field field = make_field("radial", cube);

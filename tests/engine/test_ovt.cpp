@@ -95,7 +95,7 @@ TEST_CASE("OVT: E_OVT of a quadratic f has its closed form") {
   CHECK((ev.gradient[0] - g).norm() <= 1e-12 * g.norm());
 }
 
-TEST_CASE("OVT: the gradient is that of the energy computed (central differences to 1e-5) on every built-in function and domain") {
+TEST_CASE("OVT: the gradient is that of the energy computed (central differences to 1e-5) on every built-in function and domain", "[integration]") {
   std::vector<std::pair<const char*, Domain>> domains;
   domains.emplace_back("box", make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 200));
   domains.emplace_back("cube6", make_cube_grid(6));
@@ -223,7 +223,7 @@ TEST_CASE("OVT: inputs that are not a convex function are rejected by name") {
 // tetrahedron has them within 20% at its corners; g2's 12 x^2 + 2 is 7.5 at
 // x = 0.68 and 11.7 at 0.9), and there one tetrahedron of 1,709 (g2, near the
 // box's corner) inverts: at most 0.2% may.
-TEST_CASE("OVT: the dual triangulation T carried over to the optimised sites is embedded (no inverted tetrahedra)") {
+TEST_CASE("OVT: the dual triangulation T carried over to the optimised sites is embedded (no inverted tetrahedra)", "[integration]") {
   std::vector<std::pair<Domain, std::vector<const char*>>> cases;
   cases.emplace_back(make_box(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)}, 200),
                      std::vector<const char*>{"g1", "g2", "g3", "aspect:10"});

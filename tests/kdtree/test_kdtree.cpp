@@ -123,7 +123,7 @@ TEST_CASE("depth counts the tree's levels as the paper does: 1 is a single leaf,
   }
 }
 
-TEST_CASE("with no depth bound, nodes split until every leaf holds at most 1.5 times the leaf seeds") {
+TEST_CASE("with no depth bound, nodes split until every leaf holds at most 1.5 times the leaf seeds", "[integration]") {
   const Field f = exponential_field();
   SplitOptions opt;  // max_depth 0, the default
   opt.leaf_seeds = 25;

@@ -68,7 +68,7 @@ TEST_CASE("the hierarchical method gives the same mesh for 1 and 2 threads") {
   CHECK(one.mesh.face_points == two.mesh.face_points);
 }
 
-TEST_CASE("a hierarchical mesh of the torus tiles it after the clip") {
+TEST_CASE("a hierarchical mesh of the torus tiles it after the clip", "[integration]") {
   const Domain torus = load_domain("torus");
   const Options opt = hierarchical(500, 150, 4, 4);
   const Result r = mesh(torus, make_field("radial", torus), opt);
@@ -95,7 +95,7 @@ TEST_CASE("the density fall-off is 1 in the VOI and decays outside it") {
   CHECK(f.sample(Vec3(0, 0, 0), 2).M(0, 0) == Approx(std::sqrt(f.density(Vec3(0, 0, 0)))).epsilon(1e-9));
 }
 
-TEST_CASE("hierarchical meshes with each pre-processing tile the torus") {
+TEST_CASE("hierarchical meshes with each pre-processing tile the torus", "[integration]") {
   const Domain torus = load_domain("torus");
   for (const char* pre : {"density", "none"}) {
     Options opt = hierarchical(400, 150, 3, 2);
@@ -191,7 +191,7 @@ TEST_CASE("a time limit ends either method with status time_limit and a valid me
   }
 }
 
-TEST_CASE("both methods report progress, and stop when the callback says so") {
+TEST_CASE("both methods report progress, and stop when the callback says so", "[integration]") {
   const Domain box = load_domain("box");
   Field field = make_field("radial", box);
   // By cubature: sampled by the tetrahedron, one leaf of this tree ends
@@ -334,7 +334,7 @@ std::vector<std::pair<int, int>> leaf_ranges(const KdTree& tree) {
   return range;
 }
 
-TEST_CASE("nodes out of the VOI's reach are left out, and none of their seeds gets a cell in the VOI") {
+TEST_CASE("nodes out of the VOI's reach are left out, and none of their seeds gets a cell in the VOI", "[integration]") {
   // TC's torus fills less than a third of its box; small leaves put many
   // entirely in the hole or the corners.
   const Domain torus = load_domain("torus:1,0.17");
@@ -383,7 +383,7 @@ TEST_CASE("nodes out of the VOI's reach are left out, and none of their seeds ge
   CHECK(in_voi == 0);
 }
 
-TEST_CASE("a hierarchical run counts the nodes out of the VOI's reach apart in its report") {
+TEST_CASE("a hierarchical run counts the nodes out of the VOI's reach apart in its report", "[integration]") {
   const Domain torus = load_domain("torus:1,0.17");
   const Options opt = hierarchical(3000, 40, 8, 4);
   const Result r = mesh(torus, make_field("constant", torus), opt);

@@ -147,7 +147,7 @@ TEST_CASE("the junction and its balls do not depend on the thread count where th
   CHECK(census.threads() >= 2);
 }
 
-TEST_CASE("the gradient of the restricted energy (eq. 9) matches central differences, linear and periodic fields") {
+TEST_CASE("the gradient of the restricted energy (eq. 9) matches central differences, linear and periodic fields", "[integration]") {
   const Box box;
   const auto seeds = random_seeds(150, 7);
   const Junction j = find_junction(box, seeds, 1, 0.5);
@@ -202,7 +202,7 @@ TEST_CASE("a merge lowers the restricted energy and leaves cells beyond V1 uncha
     if (std::abs(c.seeds[i].x() - c.cut) > 4 * h) CHECK(after3[i] == Approx(before[i]).epsilon(1e-12));
 }
 
-TEST_CASE("a merge band of two rings lowers the energy more and leaves cells beyond its V1 unchanged") {
+TEST_CASE("a merge band of two rings lowers the energy more and leaves cells beyond its V1 unchanged", "[integration]") {
   const Children c;
   std::vector<Vec3> merged = c.seeds, banded = c.seeds;
   const MergeReport rep = merge_children(c.box, 0, c.cut, LpModel(c.field), merged, c.solver, MergeOptions{});
@@ -217,7 +217,7 @@ TEST_CASE("a merge band of two rings lowers the energy more and leaves cells bey
   CHECK(check_unchanged_beyond_v1(c, jb, banded) > 300);
 }
 
-TEST_CASE("the boundary polish: its gradient matches central differences, it lowers the energy, interior seeds stay") {
+TEST_CASE("the boundary polish: its gradient matches central differences, it lowers the energy, interior seeds stay", "[integration]") {
   const Domain torus = load_domain("torus");
   const Region region = Region::voi(torus);
   for (const char* spec : {"constant", "radial"}) {
