@@ -51,66 +51,66 @@ Evaluation evaluate_on_triangulation(const Region& region, const CellEnergy& ene
   return ev;
 }
 
-// The cells of a Voronoi diagram, each built from its nearest seeds. A block
-// of cells (in the diagram's visiting order) keeps its cells' neighbours and
-// their dE_i/dx_k, gathered block after block: the same sums for any thread
-// count, and nothing of a cell kept but its integrals and those.
+// The cells of a Voronoi diagram, each built from its nearest seeds.
 Evaluation evaluate_from_nearest_seeds(const Region& region, const CellEnergy& energy,
                                        const std::vector<Vec3>& seeds) {
   const RestrictedDiagram rvd(region, seeds, FromNearestSeeds{}, energy.cutting());
   const int n = rvd.size();
+  std::vector<int> cells(n);
+  for (int k = 0; k < n; ++k) cells[k] = rvd.visit(k);
   Evaluation ev;
   ev.cell.resize(n);
   ev.gradient.resize(n);
-  struct Block {
-    std::vector<int> offset, neighbour;  // by cell of the block, in visiting order
-    std::vector<Vec3> cross;
-  };
-  // (blocks of at most 256 cells, and at least 16 blocks where there are as
-  // many cells: a small diagram is shared between threads too)
-  const int per_block = std::clamp(n / 16, 1, 256);
-  std::vector<Block> block((n + per_block - 1) / per_block);
-  parallel_for(
-      block.size(),
-      [&](std::size_t b) {
-        thread_local std::vector<ConvexCell> pieces;
-        thread_local std::vector<int> near;
-        Block& out = block[b];
-        const int first = static_cast<int>(b) * per_block, last = std::min(n, first + per_block);
-        out.offset.assign(1, 0);
-        for (int k = first; k < last; ++k) {
-          const int i = rvd.visit(k);
-          rvd.cell(i, pieces);
-          bounding_seeds(pieces, near);
-          out.neighbour.insert(out.neighbour.end(), near.begin(), near.end());
-          out.cross.resize(out.neighbour.size());
-          const NeighbourList list{near.data(), near.data() + near.size()};
-          ev.cell[i] = energy.integrate(i, seeds, pieces, list, out.cross.data() + out.offset.back());
-          out.offset.push_back(static_cast<int>(out.neighbour.size()));
-        }
-      },
-      1);
+  const CellTerms terms = integrate_cells(rvd, energy, seeds, cells, ev.cell);
   for (int i = 0; i < n; ++i) {
     ev.energy += ev.cell[i].energy;
     ev.gradient[i] = ev.cell[i].gradient;
   }
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t b = 0; b < block.size(); ++b) {
-    const Block& in = block[b];
-    for (std::size_t c = 0; c + 1 < in.offset.size(); ++c) {
-      h = mix(h, static_cast<std::uint64_t>(rvd.visit(b * per_block + c)));
-      for (int s = in.offset[c]; s < in.offset[c + 1]; ++s) {
-        ev.gradient[in.neighbour[s]] += in.cross[s];
-        h = mix(h, static_cast<std::uint64_t>(in.neighbour[s]));
-      }
-    }
-  }
-  ev.topology = h;
+  terms.gather([&](int, int k, const Vec3& d) { ev.gradient[k] += d; });
+  ev.topology = terms.topology;
   ev.fallback_cells = rvd.fallbacks();
   return ev;
 }
 
 }  // namespace
+
+// A block of cells (in the order given) keeps its cells' neighbours and their
+// dE_i/dx_k, handed over block after block: the same sums for any thread
+// count, and nothing of a cell kept but its integrals and those.
+CellTerms integrate_cells(const RestrictedDiagram& rvd, const CellEnergy& energy, const std::vector<Vec3>& seeds,
+                          const std::vector<int>& cells, std::vector<CellIntegrals>& integrals) {
+  const int n = static_cast<int>(cells.size());
+  CellTerms out;
+  // (blocks of at most 256 cells, and at least 16 blocks where there are as
+  // many cells: a small diagram is shared between threads too)
+  const int per_block = std::clamp(n / 16, 1, 256);
+  out.block.resize((n + per_block - 1) / per_block);
+  parallel_for(
+      out.block.size(),
+      [&](std::size_t b) {
+        thread_local std::vector<ConvexCell> pieces;
+        thread_local std::vector<int> near;
+        CellTerms::Block& block = out.block[b];
+        const int first = static_cast<int>(b) * per_block, last = std::min(n, first + per_block);
+        block.offset.assign(1, 0);
+        for (int k = first; k < last; ++k) {
+          const int i = cells[k];
+          rvd.cell(i, pieces);
+          bounding_seeds(pieces, near);
+          block.cell.push_back(i);
+          block.neighbour.insert(block.neighbour.end(), near.begin(), near.end());
+          block.cross.resize(block.neighbour.size());
+          const NeighbourList list{near.data(), near.data() + near.size()};
+          integrals[i] = energy.integrate(i, seeds, pieces, list, block.cross.data() + block.offset.back());
+          block.offset.push_back(static_cast<int>(block.neighbour.size()));
+        }
+      },
+      1);
+  std::uint64_t h = 1469598103934665603ull;
+  out.gather([&](int i, int k, const Vec3&) { h = mix(mix(h, static_cast<std::uint64_t>(i)), static_cast<std::uint64_t>(k)); });
+  out.topology = h;
+  return out;
+}
 
 Evaluation evaluate(const Region& region, const CellEnergy& energy, const std::vector<Vec3>& seeds,
                     CellSource source) {

@@ -1,6 +1,8 @@
 #include "cvtmesh/merge/restricted_energy.hpp"
 
-#include "cvtmesh/engine/parallel.hpp"
+#include <optional>
+
+#include "cvtmesh/engine/evaluation.hpp"
 #include "cvtmesh/engine/rvd.hpp"
 
 namespace cvtmesh {
@@ -26,17 +28,16 @@ double RestrictedEnergy::penalty(int m, const Vec3& x) const {
 Evaluation RestrictedEnergy::operator()(const std::vector<Vec3>& moving) const {
   std::vector<Vec3> seeds = local_;
   std::copy(moving.begin(), moving.end(), seeds.begin());
-  const RestrictedDiagram rvd(Region::of_box(parent_), seeds, energy_);
-  const Neighbours& nb = rvd.neighbours();
-  // Vbar u V1: energies and derivatives (V1's energies move with Vbar's seeds).
-  std::vector<CellIntegrals> cell(summed_);
-  std::vector<Vec3> cross(nb.offset[summed_]);  // dE_i/dx_k, laid out as the adjacency
-  parallel_for(summed_, [&](std::size_t i) {
-    thread_local std::vector<ConvexCell> pieces;
-    const int c = static_cast<int>(i);
-    rvd.cell(c, pieces);
-    cell[i] = energy_.integrate(c, seeds, pieces, nb.of(c), cross.data() + nb.offset[c]);
-  });
+  // Vbar u V1: energies and derivatives (V1's energies move with Vbar's
+  // seeds); Voronoi cells from their nearest seeds, power cells from their
+  // regular triangulation.
+  std::optional<PowerSites> power = energy_.power_sites(seeds);
+  const RestrictedDiagram rvd = power ? RestrictedDiagram(Region::of_box(parent_), seeds, std::move(power))
+                                      : RestrictedDiagram(Region::of_box(parent_), seeds, FromNearestSeeds{});
+  std::vector<int> summed(summed_);
+  for (int i = 0; i < summed_; ++i) summed[i] = i;
+  std::vector<CellIntegrals> cell(seeds.size());
+  const CellTerms terms = integrate_cells(rvd, energy_, seeds, summed, cell);
   std::vector<double> weight(summed_);  // p_i on Vbar, 1 on V1
   for (int i = 0; i < summed_; ++i) weight[i] = i < moving_ ? penalty(i, seeds[i]) : 1.0;
 
@@ -53,10 +54,10 @@ Evaluation RestrictedEnergy::operator()(const std::vector<Vec3>& moving) const {
     ev.cell[j] = cell[j];
     ev.cell[j].hessian *= weight[j];
   }
-  for (int i = 0; i < summed_; ++i)
-    for (int s = nb.offset[i]; s < nb.offset[i + 1]; ++s)
-      if (nb.index[s] < moving_) ev.gradient[nb.index[s]] += weight[i] * cross[s];
-  ev.topology = nb.hash();
+  terms.gather([&](int i, int k, const Vec3& cross) {
+    if (k < moving_) ev.gradient[k] += weight[i] * cross;
+  });
+  ev.topology = terms.topology;
   return ev;
 }
 

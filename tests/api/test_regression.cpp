@@ -238,7 +238,7 @@ TEST_CASE("regression: a small TC (constant anisotropy in the paper's torus) by 
   // in its bounding box; over sampling seeds 1-4 the exact energy spreads by
   // 3% (4.88e-07 to 5.04e-07), so the stored energies pin one sampling and
   // the 1% bound compares the methods on it.
-  check_methods("torus:1,0.17", "constant", 1000, {4.9584015286556502e-07, 4.9584111648111974e-07, 4.9498886951909058e-07}, 1.01);
+  check_methods("torus:1,0.17", "constant", 1000, {4.9584015286556502e-07, 4.9584111648111974e-07, 4.9497882079831729e-07}, 1.01);
 }
 
 TEST_CASE("regression: a small BD (rotated periodic density in the box) by each method", "[integration]") {

@@ -20,6 +20,32 @@ struct Evaluation {
   int fallback_cells = 0;
 };
 
+class RestrictedDiagram;
+
+/// What integrate_cells leaves of the cells besides their integrals: each
+/// cell's dE_i/dx_k, by neighbour k.
+struct CellTerms {
+  struct Block {
+    std::vector<int> cell, offset, neighbour;  // cell[c]'s are neighbour[offset[c], offset[c+1])
+    std::vector<Vec3> cross;                   // dE_i/dx_k, beside neighbour
+  };
+  std::vector<Block> block;
+  std::uint64_t topology = 0;  ///< hash of every cell's neighbours
+  /// f(i, k, dE_i/dx_k) for every cell i and neighbour k, in the cells' order.
+  template <class F>
+  void gather(F&& f) const {
+    for (const Block& b : block)
+      for (std::size_t c = 0; c < b.cell.size(); ++c)
+        for (int s = b.offset[c]; s < b.offset[c + 1]; ++s) f(b.cell[c], b.neighbour[s], b.cross[s]);
+  }
+};
+
+/// Integrates the cells `cells` of a diagram (each independently, in
+/// parallel) into integrals[i]; a cell's neighbours are the seeds its
+/// pieces' faces name.
+CellTerms integrate_cells(const RestrictedDiagram& rvd, const CellEnergy& energy, const std::vector<Vec3>& seeds,
+                          const std::vector<int>& cells, std::vector<CellIntegrals>& integrals);
+
 /// Where the cells of a Voronoi diagram come from: each built from its
 /// nearest seeds (rvd.hpp, FromNearestSeeds), or read off the Delaunay
 /// triangulation of all seeds (the reference the first is tested against).
